@@ -1,0 +1,75 @@
+// tpfit: the command-line driver. Verbs register themselves (see
+// command_registry.h); this file parses flags, dispatches and maps failures
+// to exit codes. Flags live only in the apps/ drivers.
+
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include <iostream>
+
+#include "apps/command_registry.h"
+
+namespace tpfit::apps {
+
+std::map<std::string, Command>& CommandTable() {
+  static std::map<std::string, Command> table;
+  return table;
+}
+
+CommandRegistrar::CommandRegistrar(Command command) {
+  const std::string name = command.name;
+  CommandTable().emplace(name, std::move(command));
+}
+
+int UsageError(const std::string& verb, const std::string& message) {
+  std::cerr << "tpfit " << verb << ": " << message << "\n";
+  const auto it = CommandTable().find(verb);
+  if (it != CommandTable().end()) std::cerr << "usage: " << it->second.usage << "\n";
+  return 1;
+}
+
+namespace {
+
+std::string UsageText() {
+  std::string text =
+      "tpfit " TPFIT_VERSION
+      ": tolerance-banded cubic B-spline fitting of G01 tool paths\n\n"
+      "usage: tpfit <verb> [arguments] [--flags]\n\nverbs:\n";
+  for (const auto& [name, command] : CommandTable()) {
+    text += "  " + command.usage + "\n      " + command.summary + "\n";
+  }
+  text += "\n`tpfit <verb> --help` lists every flag; flags are --name=value or --name value.\n";
+  return text;
+}
+
+}  // namespace
+}  // namespace tpfit::apps
+
+int main(int argc, char** argv) {
+  using tpfit::apps::CommandTable;
+  gflags::SetUsageMessage(tpfit::apps::UsageText());
+  gflags::SetVersionString(TPFIT_VERSION);
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+      std::string(argv[1]) == "help") {
+    std::cout << tpfit::apps::UsageText();
+    return argc < 2 ? 1 : 0;
+  }
+  const std::string verb = argv[1];
+  const auto it = CommandTable().find(verb);
+  if (it == CommandTable().end()) {
+    std::cerr << "tpfit: unknown verb '" << verb << "'\n\n" << tpfit::apps::UsageText();
+    return 1;
+  }
+  // Drop the verb and let gflags parse the rest; `--help` after a verb shows
+  // the flags of the whole program (gflags has no per-verb scoping).
+  std::vector<char*> args;
+  args.push_back(argv[0]);
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  int n = static_cast<int>(args.size());
+  char** a = args.data();
+  gflags::ParseCommandLineFlags(&n, &a, /*remove_flags=*/true);
+  FLAGS_logtostderr = true;
+  google::InitGoogleLogging(argv[0]);
+  std::vector<std::string> positional(a + 1, a + n);
+  return it->second.run(positional);
+}

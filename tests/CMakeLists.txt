@@ -1,0 +1,35 @@
+include(GoogleTest)
+
+# One test binary per mirrored source folder: tests/<module>/*_test.cc links
+# only tpfit_<module> (and what it depends on), so a layer's tests build alone.
+# tests/apps holds end-to-end tests of the tpfit executable.
+file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${test_dirs})
+  if(NOT IS_DIRECTORY ${dir})
+    continue()
+  endif()
+  get_filename_component(module ${dir} NAME)
+  file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*_test.cc)
+  if(NOT srcs)
+    continue()
+  endif()
+  file(GLOB support CONFIGURE_DEPENDS ${dir}/*_support.cc ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc)
+  set(target tpfit_${module}_tests)
+  add_executable(${target} ${srcs} ${support})
+  if(TARGET tpfit_${module})
+    target_link_libraries(${target} PRIVATE tpfit_${module})
+  else()
+    target_link_libraries(${target} PRIVATE tpfit)
+  endif()
+  target_link_libraries(${target} PRIVATE GTest::gtest_main GTest::gmock)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_compile_definitions(${target} PRIVATE
+    TPFIT_DATA_DIR="${TPFIT_DATA_DIR}"
+    TPFIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TPFIT_SCRIPTS_DIR="${TPFIT_SCRIPTS_DIR}"
+    TPFIT_BINARY="$<TARGET_FILE:tpfit_cli>")
+  if(module STREQUAL "apps")
+    add_dependencies(${target} tpfit_cli)
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endforeach()
