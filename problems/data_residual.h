@@ -1,0 +1,117 @@
+#pragma once
+// Data term of the control-point fit of a cubic B-spline.
+//
+// For data point x_i (mm) with foot-point parameter u_i in span s, the
+// residual is the 3-vector
+//   r_i = sqrt(w_i) * (C(u_i) - x_i),   C(u) = sum_{j=0..3} N_{s-3+j,3}(u) P_{s-3+j},
+// in mm * sqrt(weight). Ceres squares it, so the data cost is
+//   1/2 * sum_i w_i |C(u_i) - x_i|^2.
+// Only the four control points P_{s-3..s} act on span s; they are the four
+// 3-D parameter blocks, in that order.
+//
+// Two versions:
+//  * FixedParameterDataResidual: u_i is fixed, so the residual is linear in
+//    the control points. The four basis values are precomputed and the
+//    Jacobian (sqrt(w_i) N_j I_3 per block) is written analytically.
+//  * FreeParameterDataResidual: u_i is a fifth, scalar parameter block (the
+//    caller bounds it inside [U_s, U_{s+1}] so the span stays valid). The
+//    curve point comes from geometry/bspline_kernel.h EvaluateSpanDerivatives,
+//    templated so Jets flow through both the control points and u_i. At the
+//    optimum the residual is orthogonal to C'(u_i): the fit then minimises the
+//    true point-to-curve distance rather than the distance to a fixed
+//    parameter.
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "geometry/bspline_kernel.h"
+
+namespace tpfit {
+
+constexpr int kCubicDegree = 3;
+constexpr int kCubicOrder = kCubicDegree + 1;  // control points per span
+
+class FixedParameterDataResidual final : public ceres::SizedCostFunction<3, 3, 3, 3, 3> {
+ public:
+  // `basis[j]` = N_{s-3+j,3}(u_i), j = 0..3; `weight` >= 0 (dimensionless).
+  FixedParameterDataResidual(const std::array<double, kCubicOrder>& basis,
+                             const Eigen::Vector3d& point_mm, double weight)
+      : point_mm_(point_mm), sqrt_weight_(std::sqrt(weight)) {
+    for (int j = 0; j < kCubicOrder; ++j) scaled_basis_[j] = sqrt_weight_ * basis[j];
+  }
+
+  // Looks the span and basis values up for u in `knots` (cubic, clamped).
+  static ceres::CostFunction* Create(const std::vector<double>& knots, double u,
+                                     const Eigen::Vector3d& point_mm, double weight) {
+    const int span = FindSpan(knots, kCubicDegree, u);
+    std::array<double, kCubicOrder> basis;
+    BasisFunctionDerivatives(knots, kCubicDegree, span, u, 0, basis.data());
+    return new FixedParameterDataResidual(basis, point_mm, weight);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    Eigen::Map<Eigen::Vector3d> r(residuals);
+    r = -sqrt_weight_ * point_mm_;
+    for (int j = 0; j < kCubicOrder; ++j) {
+      r += scaled_basis_[j] * Eigen::Map<const Eigen::Vector3d>(parameters[j]);
+    }
+    if (jacobians == nullptr) return true;
+    for (int j = 0; j < kCubicOrder; ++j) {
+      if (jacobians[j] == nullptr) continue;
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> jac(jacobians[j]);
+      jac = scaled_basis_[j] * Eigen::Matrix3d::Identity();
+    }
+    return true;
+  }
+
+ private:
+  const Eigen::Vector3d point_mm_;
+  const double sqrt_weight_;
+  std::array<double, kCubicOrder> scaled_basis_;  // sqrt(w) N_j(u_i)
+};
+
+class FreeParameterDataResidual {
+ public:
+  // `span` is the span of the initial u_i in `knots`; the caller keeps u_i
+  // inside [knots[span], knots[span+1]] with parameter bounds.
+  FreeParameterDataResidual(const std::vector<double>& knots, int span,
+                            const Eigen::Vector3d& point_mm, double weight)
+      : point_mm_(point_mm), sqrt_weight_(std::sqrt(weight)) {
+    // The kernel reads knots[s-p+1 .. s+p] relative to s-p; copy s-p..s+p+1 so
+    // that the local span index is p.
+    for (int k = 0; k < kLocalKnots; ++k) local_knots_[k] = knots[span - kCubicDegree + k];
+  }
+
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, const T* p2, const T* p3, const T* u,
+                  T* residuals) const {
+    using Vec3 = Eigen::Matrix<T, 3, 1>;
+    const Vec3 local[kCubicOrder] = {Eigen::Map<const Vec3>(p0), Eigen::Map<const Vec3>(p1),
+                                     Eigen::Map<const Vec3>(p2), Eigen::Map<const Vec3>(p3)};
+    Vec3 value[1];
+    EvaluateSpanDerivatives<T, Vec3>(local_knots_.data(), kCubicDegree, kCubicDegree, u[0], local,
+                                     0, value);
+    Eigen::Map<Vec3> r(residuals);
+    r = (value[0] - point_mm_.template cast<T>()) * T(sqrt_weight_);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const std::vector<double>& knots, int span,
+                                     const Eigen::Vector3d& point_mm, double weight) {
+    return new ceres::AutoDiffCostFunction<FreeParameterDataResidual, 3, 3, 3, 3, 3, 1>(
+        new FreeParameterDataResidual(knots, span, point_mm, weight));
+  }
+
+ private:
+  static constexpr int kLocalKnots = 2 * kCubicDegree + 2;
+  std::array<double, kLocalKnots> local_knots_;
+  const Eigen::Vector3d point_mm_;
+  const double sqrt_weight_;
+};
+
+}  // namespace tpfit

@@ -1,0 +1,154 @@
+#include "solvers/ceres_curve_fitter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "geometry/bspline_kernel.h"
+#include "solvers/foot_point_parameters.h"
+#include "solvers/knot_vector.h"
+
+namespace tpfit {
+namespace {
+
+constexpr int kDegree = 3;
+
+std::vector<double> GlobalKnots(KnotStrategy strategy, const std::vector<double>& parameters,
+                                int num_control_points) {
+  return strategy == KnotStrategy::kAveraging ? AveragingCubicKnots(parameters, num_control_points)
+                                              : UniformCubicKnots(num_control_points);
+}
+
+// New knots for the spans holding points whose residual exceeds the tolerance.
+std::vector<double> RefinedKnots(const CeresCurveFitterOptions& options,
+                                 const std::vector<double>& knots,
+                                 const ControlPointFitOutput& fit, double tolerance_mm) {
+  std::vector<int> spans;
+  std::vector<double> worst_u;
+  std::vector<double> worst_r;
+  for (std::size_t i = 0; i < fit.residuals_mm.size(); ++i) {
+    if (fit.residuals_mm[i] <= tolerance_mm) continue;
+    const int s = FindSpan(knots, kDegree, fit.parameters[i]);
+    const auto it = std::find(spans.begin(), spans.end(), s);
+    if (it == spans.end()) {
+      spans.push_back(s);
+      worst_u.push_back(fit.parameters[i]);
+      worst_r.push_back(fit.residuals_mm[i]);
+    } else {
+      const std::size_t k = it - spans.begin();
+      if (fit.residuals_mm[i] > worst_r[k]) {
+        worst_u[k] = fit.parameters[i];
+        worst_r[k] = fit.residuals_mm[i];
+      }
+    }
+  }
+  std::vector<double> values = SpanMidpoints(knots, spans);
+  if (options.insertion == KnotInsertion::kWorstPoint) {
+    for (std::size_t k = 0; k < spans.size(); ++k) {
+      const double lo = knots[spans[k]];
+      const double hi = knots[spans[k] + 1];
+      const double margin = options.min_insertion_span_fraction * (hi - lo);
+      if (worst_u[k] > lo + margin && worst_u[k] < hi - margin) values[k] = worst_u[k];
+    }
+  }
+  return InsertKnotValues(knots, values);
+}
+
+std::string Describe(const char* what, int rounds, int control_points, double max_mm,
+                     double tolerance_mm) {
+  std::ostringstream s;
+  s << what << " after " << rounds << " rounds with " << control_points
+    << " control points: max deviation " << max_mm << " mm > tolerance " << tolerance_mm << " mm";
+  return s.str();
+}
+
+}  // namespace
+
+bool CeresCurveFitterOptions::IsValid(std::string* why) const {
+  auto fail = [why](const std::string& w) {
+    if (why != nullptr) *why = w;
+    return false;
+  };
+  std::string fit_why;
+  if (!fit.IsValid(&fit_why)) return fail("fit: " + fit_why);
+  if (initial_control_points < kDegree + 1) return fail("initial_control_points < 4");
+  if (max_control_points < initial_control_points) {
+    return fail("max_control_points < initial_control_points");
+  }
+  if (max_rounds < 1) return fail("max_rounds < 1");
+  if (!(growth_factor > 1.0)) return fail("growth_factor must be > 1");
+  if (!(min_insertion_span_fraction >= 0.0 && min_insertion_span_fraction < 0.5)) {
+    return fail("min_insertion_span_fraction must be in [0, 0.5)");
+  }
+  return true;
+}
+
+FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
+  const auto start = std::chrono::steady_clock::now();
+  FitResult result;
+  auto finish = [&](FitResult r) {
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  };
+  std::string why;
+  if (!options_.IsValid(&why)) {
+    result.message = "invalid options: " + why;
+    return finish(result);
+  }
+  if (!(request.tolerance_mm > 0.0)) {
+    result.message = "tolerance_mm must be > 0";
+    return finish(result);
+  }
+  ControlPointFitInput input;
+  input.points = request.points;
+  input.fix_start_point = request.fix_start_point;
+  input.fix_end_point = request.fix_end_point;
+  input.start_tangent = request.start_tangent;
+  input.end_tangent = request.end_tangent;
+  if (!TryChordLengthParameters(input.points, &input.parameters)) {
+    result.message = "degenerate input: fewer than 2 points or zero chord length";
+    return finish(result);
+  }
+  const std::vector<double> chord_parameters = input.parameters;
+  int num_cp = options_.initial_control_points;
+  input.knots = GlobalKnots(options_.knot_strategy, chord_parameters, num_cp);
+  for (int round = 1;; ++round) {
+    ControlPointFitOutput fit = FitControlPoints(options_.fit, input);
+    result.iterations = round;
+    result.curve = fit.curve;
+    result.reported_max_error_mm = fit.max_residual_mm;
+    if (!fit.usable) {
+      result.message = fit.message;
+      return finish(result);
+    }
+    num_cp = fit.curve.NumControlPoints();
+    if (fit.max_residual_mm <= request.tolerance_mm) {
+      result.usable = true;
+      return finish(result);
+    }
+    if (round >= options_.max_rounds) {
+      result.message = Describe("max_rounds cap hit", round, num_cp, fit.max_residual_mm,
+                                request.tolerance_mm);
+      return finish(result);
+    }
+    std::vector<double> next;
+    if (options_.knot_strategy == KnotStrategy::kAdaptive) {
+      next = RefinedKnots(options_, input.knots, fit, request.tolerance_mm);
+    } else {
+      const int grown = std::max(num_cp + 1, static_cast<int>(std::ceil(num_cp * options_.growth_factor)));
+      next = GlobalKnots(options_.knot_strategy, chord_parameters, grown);
+    }
+    const int next_cp = static_cast<int>(next.size()) - kDegree - 1;
+    if (next_cp > options_.max_control_points || next_cp <= num_cp) {
+      result.message = Describe(next_cp <= num_cp ? "no knot could be inserted"
+                                                  : "max_control_points cap hit",
+                                round, num_cp, fit.max_residual_mm, request.tolerance_mm);
+      return finish(result);
+    }
+    input.knots = std::move(next);
+    input.parameters = fit.parameters;  // warm start: the re-projected u_i
+  }
+}
+
+}  // namespace tpfit

@@ -1,0 +1,54 @@
+#pragma once
+// CeresCurveFitter: the project's own subsection fitter. Chord-length
+// parameters, a cubic knot vector (uniform, averaging, or adaptive
+// refinement), the Ceres control-point fit of solvers/control_point_fit.h,
+// and refinement until every data point is within the tolerance or a cap is
+// hit. The deviation used inside is |C(u_i) - x_i| after Newton
+// re-projection, an upper bound of the true distance (conservative). A cap
+// hit is reported as usable = false with the reason; it is never accepted
+// silently.
+
+#include <string>
+
+#include "solvers/control_point_fit.h"
+#include "solvers/curve_fitter.h"
+
+namespace tpfit {
+
+enum class KnotStrategy {
+  kUniform,    // clamped uniform knots; more control points (x growth) per round
+  kAveraging,  // averaging of the data parameters; more control points per round
+  kAdaptive,   // start with few spans, insert knots only where points are out of tolerance
+};
+
+enum class KnotInsertion {
+  kSpanMidpoint,  // midpoint of every span holding an out-of-tolerance point
+  kWorstPoint,    // the parameter of the worst point of every such span
+};
+
+struct CeresCurveFitterOptions {
+  ControlPointFitOptions fit;  // weights, foot-point mode, linear solver, iterations
+  KnotStrategy knot_strategy = KnotStrategy::kAdaptive;
+  KnotInsertion insertion = KnotInsertion::kSpanMidpoint;  // kAdaptive only
+  int initial_control_points = 4;  // count (>= 4) of the first round
+  int max_control_points = 200;    // cap (count); exceeding it fails the fit
+  int max_rounds = 40;             // cap on refinement rounds (count)
+  double growth_factor = 1.5;      // kUniform/kAveraging: control points x this per round (> 1)
+  // In kWorstPoint mode a worst point closer than this fraction of its span's
+  // length to a span end falls back to the midpoint (keeps spans well shaped).
+  double min_insertion_span_fraction = 0.1;
+
+  bool IsValid(std::string* why) const;
+};
+
+class CeresCurveFitter : public CurveFitter {
+ public:
+  explicit CeresCurveFitter(const CeresCurveFitterOptions& options) : options_(options) {}
+  std::string Name() const override { return "ceres"; }
+  FitResult Fit(const FitRequest& request) const override;
+
+ private:
+  const CeresCurveFitterOptions options_;
+};
+
+}  // namespace tpfit

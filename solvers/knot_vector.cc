@@ -1,0 +1,81 @@
+#include "solvers/knot_vector.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/bspline_curve.h"
+#include "glog/logging.h"
+
+namespace tpfit {
+namespace {
+constexpr int kDegree = 3;
+// Interior knots closer than this (unit of u) count as repeated.
+constexpr double kMinKnotGap = 1e-12;
+}  // namespace
+
+std::vector<double> UniformCubicKnots(int num_control_points) {
+  CHECK_GE(num_control_points, kDegree + 1);
+  return ClampedUniformKnots(num_control_points, kDegree);
+}
+
+std::vector<double> AveragingCubicKnots(const std::vector<double>& parameters,
+                                        int num_control_points) {
+  CHECK_GE(num_control_points, kDegree + 1);
+  const int spans = num_control_points - kDegree;
+  const int m = static_cast<int>(parameters.size());
+  if (m < num_control_points) return UniformCubicKnots(num_control_points);
+  // Interior knot j sits at fractional data index j*m/spans, interpolated
+  // linearly between the neighbouring parameters (Piegl & Tiller's variant of
+  // averaging for least squares).
+  const double d = static_cast<double>(m) / spans;
+  std::vector<double> knots(kDegree + 1, 0.0);
+  for (int j = 1; j < spans; ++j) {
+    const int i = static_cast<int>(j * d);
+    const double alpha = j * d - i;
+    const double value = (1.0 - alpha) * parameters[i - 1] + alpha * parameters[i];
+    if (!(value > knots.back() + kMinKnotGap) || !(value < 1.0 - kMinKnotGap)) {
+      return UniformCubicKnots(num_control_points);
+    }
+    knots.push_back(value);
+  }
+  for (int i = 0; i <= kDegree; ++i) knots.push_back(1.0);
+  return knots;
+}
+
+std::vector<double> DoubleInteriorKnots(const std::vector<double>& knots) {
+  CHECK_GE(knots.size(), 2u * (kDegree + 1));
+  const double lo = knots.front();
+  const double hi = knots.back();
+  std::vector<double> out(kDegree + 1, lo);
+  for (std::size_t i = kDegree + 1; i + kDegree + 1 < knots.size(); ++i) {
+    if (knots[i] > out.back()) {
+      out.push_back(knots[i]);
+      out.push_back(knots[i]);
+    }
+  }
+  for (int i = 0; i <= kDegree; ++i) out.push_back(hi);
+  return out;
+}
+
+std::vector<double> InsertKnotValues(const std::vector<double>& knots,
+                                     const std::vector<double>& values) {
+  std::vector<double> out = knots;
+  for (double v : values) {
+    if (!(v > knots.front() + kMinKnotGap) || !(v < knots.back() - kMinKnotGap)) continue;
+    const auto it = std::lower_bound(out.begin(), out.end(), v);
+    const bool near_next = it != out.end() && *it - v < kMinKnotGap;
+    const bool near_prev = it != out.begin() && v - *(it - 1) < kMinKnotGap;
+    if (near_next || near_prev) continue;
+    out.insert(it, v);
+  }
+  return out;
+}
+
+std::vector<double> SpanMidpoints(const std::vector<double>& knots, const std::vector<int>& spans) {
+  std::vector<double> out;
+  out.reserve(spans.size());
+  for (int s : spans) out.push_back(0.5 * (knots[s] + knots[s + 1]));
+  return out;
+}
+
+}  // namespace tpfit
