@@ -1,0 +1,68 @@
+#pragma once
+// Kinematic cycle-time estimate of a path under machine limits, for a G01
+// polyline and for a list of B-spline curves alike.
+//
+// Model (stated once here):
+// - Speed limits at stations. Program feed capped by max_feed_mm_per_min.
+//   G01 vertex with turning angle phi: junction-deviation model (as in grbl):
+//   the corner is replaced by an arc tangent to both moves that passes
+//   within junction_deviation_mm of the vertex, R = d cos(phi/2)/(1-cos(phi/2)),
+//   and v <= sqrt(a_max R) (centripetal acceleration) and
+//   v <= cbrt(j_max R^2) (centripetal jerk v^3/R^2). phi = 0 gives no limit.
+//   Spline station with curvature k: v <= sqrt(a_max / k), v <= cbrt(j_max / k^2).
+// - Block rate: a G01 move of length L is one block: v <= L * block_rate on it;
+//   a spline knot span of arc length L is one block in the same way.
+// - Bidirectional scan: forward v_{i+1}^2 <= v_i^2 + 2 a L_i, backward the
+//   same reversed; the path starts and ends at rest. Each segment then runs a
+//   trapezoidal profile (accelerate, cruise at its cap, decelerate), and the
+//   time is the sum of segment times (= integral ds / v).
+// Jerk enters only through the centripetal bound: tangential accelerations
+// are square steps, so the estimate is a lower bound of an S-curve
+// controller's time.
+
+#include <string>
+#include <vector>
+
+#include "geometry/bspline_curve.h"
+#include "geometry/polyline.h"
+
+namespace tpfit {
+
+struct MachineLimits {
+  // Feed cap (mm/min): the commanded speed is min(program feed, this).
+  double max_feed_mm_per_min = 10000.0;
+  // Path acceleration limit (mm/s^2); +infinity is allowed (no limit).
+  double max_acceleration_mm_per_s2 = 2000.0;
+  // Path jerk limit (mm/s^3); +infinity is allowed.
+  double max_jerk_mm_per_s3 = 50000.0;
+  // Controller block processing rate (blocks/s); +infinity is allowed.
+  double block_rate_per_s = 1000.0;
+  // Junction deviation of the G01 corner model (mm).
+  double junction_deviation_mm = 0.01;
+  // Spacing of the curvature samples along a spline (mm).
+  double spline_sample_spacing_mm = 0.1;
+
+  bool IsValid(std::string* why) const;
+};
+
+// The scan itself: segment_length_mm[i] joins stations i and i+1;
+// station_limit_mm_per_s[i] bounds the speed at station i and
+// segment_cap_mm_per_s[i] the speed on segment i. Returns seconds.
+double ScanCycleTime(const std::vector<double>& segment_length_mm,
+                     const std::vector<double>& station_limit_mm_per_s,
+                     const std::vector<double>& segment_cap_mm_per_s,
+                     double max_acceleration_mm_per_s2);
+
+// A G01 polyline; feed_mm_per_min[i] is the feed of the move ending at
+// points[i+1] (as G1Run). Zero-length moves are skipped. Seconds.
+double EstimatePolylineCycleTime(const Polyline& points, const std::vector<double>& feed_mm_per_min,
+                                 const MachineLimits& limits);
+
+// Consecutive B-spline curves traversed in order (a corner between two
+// curves is treated like a G01 vertex by its turning angle); feed_mm_per_min[c]
+// is the feed of curve c. Seconds.
+double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
+                               const std::vector<double>& feed_mm_per_min,
+                               const MachineLimits& limits);
+
+}  // namespace tpfit

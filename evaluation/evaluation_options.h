@@ -1,0 +1,69 @@
+#pragma once
+// Options of the tool-path quality evaluation (paper section 4). Every
+// threshold is named here with its unit and default; the functions in
+// evaluation/ take these structs and nothing hidden.
+
+#include <string>
+
+namespace tpfit {
+
+struct EvaluationOptions {
+  // Machining tolerance (mm). Used only to derive the inflexion neighbourhood
+  // T_d and curvature threshold T_c when those are left at 0.
+  double tolerance_mm = 0.01;
+
+  // Point reduction before any finite difference (paper section 4): a G01
+  // point closer than this to the last kept point is dropped (ReducePoints).
+  // Must be > 0: coincident points have no finite difference.
+  double merge_distance_mm = 1e-3;
+
+  // C2 discontinuity rule (see c2_discontinuity.h): |F_i| > K * mean |F| of
+  // the neighbours i-h..i+h excluding i, where K is this factor (paper: 3-5).
+  double c2_factor = 3.0;
+  // Half-width h of that neighbourhood in points (paper: i-4..i+4).
+  int c2_half_window_points = 4;
+  // |F| (1/mm^2) below which a point is never a C2 candidate, whatever the
+  // mean: keeps round-off on exact circles and lines from firing the rule.
+  double c2_min_dkds_per_mm2 = 1e-6;
+
+  // A point whose curvature is below this (1/mm) has no defined normal or
+  // binormal: it never starts or ends a mathematical inflexion by itself.
+  double min_curvature_per_mm = 1e-6;
+  // Engineering inflexion neighbourhood T_d (mm, each side); 0 derives it as
+  // max(20 * tolerance_mm, 0.01 * bounding-box diagonal).
+  double inflexion_window_mm = 0.0;
+  // Engineering inflexion curvature threshold T_c (1/mm); 0 derives it as
+  // 8 * tolerance_mm / diagonal^2: the curvature of an arc as long as the
+  // part's diagonal that leaves its chord by one tolerance.
+  double inflexion_curvature_per_mm = 0.0;
+
+  // A G01 vertex whose turning angle exceeds this (rad) is a shape corner.
+  // Default 30 degrees.
+  double corner_angle_rad = 0.5235987755982988;
+  // dk/ds values with |dk/ds| below this (1/mm^2) count as zero when the
+  // sign changes of dk/ds are counted (Kunzli 2010).
+  double dkds_sign_epsilon_per_mm2 = 1e-6;
+
+  // Spline sampling rule: each knot span gets
+  // max(spline_samples_per_span, ceil(span length / spline_max_spacing_mm))
+  // equal parameter steps.
+  int spline_samples_per_span = 16;
+  double spline_max_spacing_mm = 0.1;
+  // A curvature-vector jump at a knot above this (1/mm) counts as a C2 break
+  // of the spline (second derivative compared from both sides).
+  double knot_curvature_jump_per_mm = 1e-6;
+
+  bool IsValid(std::string* why) const;
+};
+
+// The engineering-inflexion thresholds actually used for one path.
+struct InflexionThresholds {
+  double window_mm = 0.0;             // T_d
+  double curvature_per_mm = 0.0;      // T_c
+};
+
+// Applies the documented rules above for the fields left at 0.
+InflexionThresholds DeriveInflexionThresholds(const EvaluationOptions& options,
+                                              double bounding_box_diagonal_mm);
+
+}  // namespace tpfit

@@ -1,0 +1,138 @@
+#include "evaluation/evaluation_writer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "base/atomic_file.h"
+#include "base/json_writer.h"
+
+namespace tpfit {
+namespace {
+
+void WriteMetrics(const PathMetrics& m, JsonWriter* w) {
+  w->Field("num_points", m.num_points)
+      .Field("length_mm", m.length_mm)
+      .Field("max_curvature_per_mm", m.max_curvature_per_mm)
+      .Field("mean_curvature_per_mm", m.mean_curvature_per_mm)
+      .Field("integral_abs_dkds_per_mm", m.integral_abs_dkds_per_mm)
+      .Field("dkds_sign_changes", m.dkds_sign_changes)
+      .Field("max_jerk_per_mm2", m.max_jerk_per_mm2)
+      .Field("max_abs_torsion_per_mm", m.max_abs_torsion_per_mm)
+      .Field("num_corners", m.num_corners)
+      .Field("num_c2_discontinuities", m.num_c2_discontinuities)
+      .Field("num_inflexions_math", m.num_inflexions_math)
+      .Field("num_inflexions_engineering", m.num_inflexions_engineering)
+      .Field("num_knot_c2_breaks", m.num_knot_c2_breaks)
+      .Field("max_knot_curvature_jump_per_mm", m.max_knot_curvature_jump_per_mm)
+      .Field("cycle_time_s", m.cycle_time_s);
+}
+
+void WriteOptions(const EvaluationOptions& o, JsonWriter* w) {
+  w->BeginObject()
+      .Field("tolerance_mm", o.tolerance_mm)
+      .Field("merge_distance_mm", o.merge_distance_mm)
+      .Field("c2_factor", o.c2_factor)
+      .Field("c2_half_window_points", o.c2_half_window_points)
+      .Field("c2_min_dkds_per_mm2", o.c2_min_dkds_per_mm2)
+      .Field("min_curvature_per_mm", o.min_curvature_per_mm)
+      .Field("inflexion_window_mm", o.inflexion_window_mm)
+      .Field("inflexion_curvature_per_mm", o.inflexion_curvature_per_mm)
+      .Field("corner_angle_rad", o.corner_angle_rad)
+      .Field("dkds_sign_epsilon_per_mm2", o.dkds_sign_epsilon_per_mm2)
+      .Field("spline_samples_per_span", o.spline_samples_per_span)
+      .Field("spline_max_spacing_mm", o.spline_max_spacing_mm)
+      .Field("knot_curvature_jump_per_mm", o.knot_curvature_jump_per_mm)
+      .EndObject();
+}
+
+void WriteLimits(const MachineLimits& l, JsonWriter* w) {
+  // Infinite limits are written as null (JsonWriter's rule for non-finite).
+  w->BeginObject()
+      .Field("max_feed_mm_per_min", l.max_feed_mm_per_min)
+      .Field("max_acceleration_mm_per_s2", l.max_acceleration_mm_per_s2)
+      .Field("max_jerk_mm_per_s3", l.max_jerk_mm_per_s3)
+      .Field("block_rate_per_s", l.block_rate_per_s)
+      .Field("junction_deviation_mm", l.junction_deviation_mm)
+      .Field("spline_sample_spacing_mm", l.spline_sample_spacing_mm)
+      .EndObject();
+}
+
+void AppendNumber(double v, std::string* out) {
+  if (!std::isfinite(v)) {
+    *out += "nan";
+    return;
+  }
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.10g", v);
+  *out += buffer;
+}
+
+}  // namespace
+
+std::string EvaluationSummaryJson(const PathEvaluation& e) {
+  JsonWriter w;
+  w.BeginObject()
+      .Field("schema", kEvalSummarySchema)
+      .Field("schema_version", kEvalSummarySchemaVersion)
+      .Field("source", e.source_name)
+      .Field("path_kind", e.kind == PathEvaluation::Kind::kPolyline ? "g01" : "spline");
+  w.Key("options");
+  WriteOptions(e.options, &w);
+  w.Key("machine_limits");
+  WriteLimits(e.limits, &w);
+  w.Field("bounding_box_diagonal_mm", e.bounding_box_diagonal_mm)
+      .Field("inflexion_window_mm", e.thresholds.window_mm)
+      .Field("inflexion_curvature_per_mm", e.thresholds.curvature_per_mm)
+      .Field("num_runs", e.runs.size());
+  w.Key("total").BeginObject();
+  WriteMetrics(e.total, &w);
+  w.EndObject();
+  w.Key("runs").BeginArray();
+  for (const EvaluatedRun& r : e.runs) {
+    w.BeginObject().Field("run", r.run_index);
+    WriteMetrics(r.metrics, &w);
+    w.EndObject();
+  }
+  w.EndArray().EndObject();
+  return w.str() + "\n";
+}
+
+std::string EvaluationPointsCsv(const PathEvaluation& e) {
+  std::string out =
+      "run,station,source_index,s_mm,path_s_mm,x_mm,y_mm,z_mm,curvature_per_mm,jerk_per_mm2,"
+      "torsion_per_mm,dkds_per_mm2,flags,corner,c2,inflexion_math,inflexion_eng\n";
+  double path_offset = 0.0;
+  for (const EvaluatedRun& r : e.runs) {
+    const DifferentialSamples& s = r.samples;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      out += std::to_string(r.run_index) + "," + std::to_string(i) + "," +
+             std::to_string(s.source_index[i]) + ",";
+      const double values[] = {s.s_mm[i] - s.s_mm[0], path_offset + s.s_mm[i] - s.s_mm[0],
+                               s.points_mm[i].x(), s.points_mm[i].y(), s.points_mm[i].z(),
+                               s.curvature_per_mm[i], s.jerk_per_mm2[i], s.torsion_per_mm[i],
+                               s.dkds_per_mm2[i]};
+      for (double v : values) {
+        AppendNumber(v, &out);
+        out += ",";
+      }
+      const unsigned f = r.flags[i];
+      out += std::to_string(f) + "," + std::to_string((f & kFeatureCorner) ? 1 : 0) + "," +
+             std::to_string((f & kFeatureC2Discontinuity) ? 1 : 0) + "," +
+             std::to_string((f & kFeatureInflexionMath) ? 1 : 0) + "," +
+             std::to_string((f & kFeatureInflexionEngineering) ? 1 : 0) + "\n";
+    }
+    if (s.size() > 0) path_offset += s.s_mm.back() - s.s_mm.front();
+  }
+  return out;
+}
+
+Status WriteEvaluationOutputs(const PathEvaluation& evaluation, const std::string& directory) {
+  Status status = MakeDirectories(directory);
+  if (!status.ok()) return status;
+  status = WriteFileAtomically(directory + "/summary.json", EvaluationSummaryJson(evaluation));
+  if (!status.ok()) return status;
+  return WriteFileAtomically(directory + "/points.csv", EvaluationPointsCsv(evaluation));
+}
+
+}  // namespace tpfit

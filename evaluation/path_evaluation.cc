@@ -1,0 +1,159 @@
+#include "evaluation/path_evaluation.h"
+
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "evaluation/polyline_differentials.h"
+#include "geometry/polyline.h"
+
+namespace tpfit {
+namespace {
+
+void CheckValid(const EvaluationOptions& options, const MachineLimits& limits) {
+  std::string why;
+  CHECK(options.IsValid(&why)) << why;
+  CHECK(limits.IsValid(&why)) << why;
+}
+
+double Diagonal(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (hi.array() >= lo.array()).all() ? (hi - lo).norm() : 0.0;
+}
+
+struct Box {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL);
+  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-HUGE_VAL);
+  void Add(const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+};
+
+}  // namespace
+
+void ClassifyRun(const EvaluationOptions& options, const InflexionThresholds& thresholds,
+                 const std::vector<std::size_t>& extra_corners, EvaluatedRun* run) {
+  const DifferentialSamples& s = run->samples;
+  run->flags.assign(s.size(), 0);
+  for (std::size_t i : FindCornersByTurningAngle(s.points_mm, options.corner_angle_rad)) {
+    run->flags[i] |= kFeatureCorner;
+  }
+  for (std::size_t i : extra_corners) {
+    CHECK_LT(i, s.size());
+    run->flags[i] |= kFeatureCorner;
+  }
+  for (std::size_t i : FindC2Discontinuities(s.dkds_per_mm2, options)) {
+    run->flags[i] |= kFeatureC2Discontinuity;
+  }
+  run->inflexions = FindInflexions(s, options, thresholds);
+  for (const Inflexion& inf : run->inflexions) {
+    run->flags[inf.index] |= kFeatureInflexionMath;
+    if (inf.engineering) run->flags[inf.index] |= kFeatureInflexionEngineering;
+  }
+  const double cycle_time_s = run->metrics.cycle_time_s;
+  run->metrics = ComputeDifferentialMetrics(s, options);
+  run->metrics.cycle_time_s = cycle_time_s;
+  CountFeatures(run->flags, &run->metrics);
+  for (const KnotJump& j : run->knot_jumps) {
+    run->metrics.max_knot_curvature_jump_per_mm =
+        std::max(run->metrics.max_knot_curvature_jump_per_mm, j.curvature_vector_jump_per_mm);
+    if (j.curvature_vector_jump_per_mm > options.knot_curvature_jump_per_mm) {
+      ++run->metrics.num_knot_c2_breaks;
+    }
+  }
+}
+
+PathEvaluation EvaluateToolPath(const ToolPath& path, const EvaluationOptions& options,
+                                const MachineLimits& limits,
+                                const std::vector<std::vector<std::size_t>>* corner_points,
+                                const EvaluationProgress& progress) {
+  CheckValid(options, limits);
+  PathEvaluation out;
+  out.kind = PathEvaluation::Kind::kPolyline;
+  out.source_name = path.source_name;
+  out.options = options;
+  out.limits = limits;
+  Box box;
+  for (const G1Run& run : path.runs) {
+    for (const Eigen::Vector3d& p : run.points_mm) box.Add(p);
+  }
+  out.bounding_box_diagonal_mm = Diagonal(box.lo, box.hi);
+  out.thresholds = DeriveInflexionThresholds(options, out.bounding_box_diagonal_mm);
+  std::vector<PathMetrics> metrics;
+  for (std::size_t r = 0; r < path.runs.size(); ++r) {
+    const G1Run& run = path.runs[r];
+    EvaluatedRun ev;
+    ev.run_index = r;
+    const std::vector<std::size_t> kept = ReducePoints(run.points_mm, options.merge_distance_mm);
+    ev.samples = ComputePolylineDifferentials(Gather(run.points_mm, kept), options.min_curvature_per_mm);
+    for (std::size_t i = 0; i < kept.size(); ++i) ev.samples.source_index[i] = kept[i];
+    // Extra corners: each original index goes to the last kept point at or before it.
+    std::vector<std::size_t> extra;
+    if (corner_points != nullptr && r < corner_points->size()) {
+      for (std::size_t c : (*corner_points)[r]) {
+        const auto it = std::upper_bound(kept.begin(), kept.end(), c);
+        if (it != kept.begin()) extra.push_back(static_cast<std::size_t>(it - kept.begin()) - 1);
+      }
+    }
+    ev.metrics.cycle_time_s = EstimatePolylineCycleTime(run.points_mm, run.feed_mm_per_min, limits);
+    ClassifyRun(options, out.thresholds, extra, &ev);
+    metrics.push_back(ev.metrics);
+    out.runs.push_back(std::move(ev));
+    if (progress) progress(r + 1, path.runs.size());
+  }
+  out.total = CombineMetrics(metrics);
+  return out;
+}
+
+PathEvaluation EvaluateSplinePath(const std::vector<SplinePiece>& pieces,
+                                  const EvaluationOptions& options, const MachineLimits& limits,
+                                  const std::string& source_name,
+                                  const EvaluationProgress& progress) {
+  CheckValid(options, limits);
+  PathEvaluation out;
+  out.kind = PathEvaluation::Kind::kSpline;
+  out.source_name = source_name;
+  out.options = options;
+  out.limits = limits;
+  Box box;  // of the samples, filled below
+  for (const SplinePiece& piece : pieces) {
+    std::string why;
+    CHECK(piece.curve.IsValid(&why)) << why;
+  }
+  // Group consecutive pieces by run index.
+  std::vector<std::pair<std::size_t, std::size_t>> groups;  // [begin, end)
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    if (i == 0 || pieces[i].run_index != pieces[i - 1].run_index) groups.push_back({i, i});
+    groups.back().second = i + 1;
+  }
+  for (const auto& [begin, end] : groups) {
+    EvaluatedRun ev;
+    ev.run_index = pieces[begin].run_index;
+    std::vector<BSplineCurve> curves;
+    std::vector<double> feeds;
+    for (std::size_t i = begin; i < end; ++i) {
+      curves.push_back(pieces[i].curve);
+      feeds.push_back(pieces[i].feed_mm_per_min);
+    }
+    ev.samples = ComputeSplineDifferentials(curves, options);
+    for (std::size_t& c : ev.samples.source_index) c += begin;
+    for (const Eigen::Vector3d& p : ev.samples.points_mm) box.Add(p);
+    ev.knot_jumps = MeasureKnotJumps(curves);
+    for (KnotJump& j : ev.knot_jumps) j.curve += begin;
+    ev.metrics.cycle_time_s = EstimateSplineCycleTime(curves, feeds, limits);
+    out.runs.push_back(std::move(ev));
+  }
+  out.bounding_box_diagonal_mm = Diagonal(box.lo, box.hi);
+  out.thresholds = DeriveInflexionThresholds(options, out.bounding_box_diagonal_mm);
+  std::vector<PathMetrics> metrics;
+  for (std::size_t r = 0; r < out.runs.size(); ++r) {
+    ClassifyRun(options, out.thresholds, {}, &out.runs[r]);
+    metrics.push_back(out.runs[r].metrics);
+    if (progress) progress(r + 1, out.runs.size());
+  }
+  out.total = CombineMetrics(metrics);
+  return out;
+}
+
+}  // namespace tpfit
