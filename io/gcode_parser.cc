@@ -1,0 +1,213 @@
+#include "io/gcode_parser.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <system_error>
+
+namespace tpfit {
+namespace {
+
+// The letters RS274/NGC gives a meaning to (E is not one of them).
+constexpr std::array<bool, 26> MakeWordLetters() {
+  std::array<bool, 26> is_word{};
+  for (const char c : std::string_view("ABCDFGHIJKLMNOPQRSTUVWXYZ")) is_word[c - 'A'] = true;
+  return is_word;
+}
+constexpr std::array<bool, 26> kWordLetters = MakeWordLetters();
+
+inline bool IsDigit(char c) { return c >= '0' && c <= '9'; }
+inline bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+inline char ToUpper(char c) { return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 32) : c; }
+inline bool IsAlpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+
+class LineParser {
+ public:
+  LineParser(std::string_view text, const std::string& source_name, int line, Block* block)
+      : text_(text), source_name_(source_name), line_(line), block_(block) {}
+
+  Status Parse() {
+    SkipSpaces();
+    if (pos_ < text_.size() && text_[pos_] == '%') {
+      block_->kind = Block::Kind::kPercent;
+      return Status::Ok();
+    }
+    if (pos_ < text_.size() && text_[pos_] == '$') {
+      block_->kind = Block::Kind::kController;
+      return Status::Ok();
+    }
+    if (pos_ < text_.size() && text_[pos_] == '/') {
+      block_->block_delete = true;
+      ++pos_;
+    }
+    while (true) {
+      SkipSpaces();
+      if (pos_ >= text_.size()) return Status::Ok();
+      const char c = text_[pos_];
+      if (c == '(') {
+        const std::size_t close = text_.find(')', pos_ + 1);
+        if (close == std::string_view::npos) return ErrorAt(pos_, "unclosed comment '('");
+        block_->comments.emplace_back(text_.substr(pos_ + 1, close - pos_ - 1));
+        pos_ = close + 1;
+      } else if (c == ';') {
+        block_->comments.emplace_back(text_.substr(pos_ + 1));
+        return Status::Ok();
+      } else if (IsAlpha(c)) {
+        Status status = ParseWord();
+        if (!status.ok()) return status;
+      } else if (c == '#' || c == '[') {
+        return ErrorAt(pos_, std::string("unsupported '") + c +
+                                 "': parameters and expressions are not supported");
+      } else {
+        return ErrorAt(pos_, std::string("unexpected character '") + c + "'");
+      }
+    }
+  }
+
+ private:
+  void SkipSpaces() {
+    while (pos_ < text_.size() && IsSpace(text_[pos_])) ++pos_;
+  }
+
+  Status ErrorAt(std::size_t offset, const std::string& what) const {
+    return Status::InvalidInputAt(
+        SourceLocation{source_name_, line_, static_cast<int>(offset) + 1}, what);
+  }
+
+  Status ParseWord() {
+    const std::size_t letter_pos = pos_;
+    const char letter = ToUpper(text_[pos_]);
+    if (!kWordLetters[letter - 'A']) {
+      return ErrorAt(letter_pos, std::string("unknown word letter '") + text_[letter_pos] + "'");
+    }
+    ++pos_;
+    SkipSpaces();
+    const std::size_t begin = pos_;
+    std::size_t end = begin;
+    if (end < text_.size() && (text_[end] == '+' || text_[end] == '-')) ++end;
+    const std::size_t digits_begin = end;
+    bool any_digit = false;
+    while (end < text_.size() && IsDigit(text_[end])) ++end, any_digit = true;
+    if (end < text_.size() && text_[end] == '.') {
+      ++end;
+      while (end < text_.size() && IsDigit(text_[end])) ++end, any_digit = true;
+    }
+    // Anything glued to the number that cannot start the next word makes it
+    // malformed: a second '.', an exponent, "nan"/"inf" spelled out.
+    std::size_t tail = end;
+    while (tail < text_.size() && (IsDigit(text_[tail]) || text_[tail] == '.' ||
+                                   ((text_[tail] == 'e' || text_[tail] == 'E') && tail > begin &&
+                                    any_digit) ||
+                                   ((text_[tail] == '+' || text_[tail] == '-') && tail > begin &&
+                                    (text_[tail - 1] == 'e' || text_[tail - 1] == 'E')))) {
+      ++tail;
+    }
+    const std::string_view number = text_.substr(begin, tail - begin);
+    if (!any_digit) {
+      std::string_view rest = text_.substr(digits_begin, 3);
+      std::string lowered;
+      for (char ch : rest) lowered += static_cast<char>(ch | 0x20);
+      if (lowered == "nan" || lowered == "inf") {
+        return ErrorAt(letter_pos, std::string("number after '") + letter +
+                                       "' is not finite: '" +
+                                       std::string(text_.substr(begin, digits_begin - begin + 3)) +
+                                       "'");
+      }
+      return ErrorAt(letter_pos, std::string("missing number after '") + letter + "'");
+    }
+    if (tail != end) {
+      double value = 0.0;
+      const auto [ptr, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
+      if (ec == std::errc::result_out_of_range && ptr == number.data() + number.size()) {
+        return ErrorAt(letter_pos, "number '" + std::string(number) + "' after '" + letter +
+                                       "' overflows (out of range for a double)");
+      }
+      return ErrorAt(letter_pos,
+                     "malformed number '" + std::string(number) + "' after '" + letter + "'");
+    }
+    Word word;
+    word.letter = letter;
+    word.column = static_cast<std::uint32_t>(letter_pos + 1);
+    word.number_begin = static_cast<std::uint32_t>(begin);
+    word.number_length = static_cast<std::uint32_t>(end - begin);
+    const char* first = text_.data() + begin;
+    if (*first == '+') ++first;  // from_chars does not take a leading '+'
+    const auto [ptr, ec] = std::from_chars(first, text_.data() + end, word.value);
+    if (ec == std::errc::result_out_of_range || !std::isfinite(word.value)) {
+      return ErrorAt(letter_pos, "number '" + std::string(number) + "' after '" + letter +
+                                     "' overflows (out of range for a double)");
+    }
+    if (ec != std::errc() || ptr != text_.data() + end) {
+      return ErrorAt(letter_pos,
+                     "malformed number '" + std::string(number) + "' after '" + letter + "'");
+    }
+    block_->words.push_back(word);
+    pos_ = end;
+    if (letter == 'O') ParseOKeyword();
+    return Status::Ok();
+  }
+
+  // `O100 sub`, `o100 call`...: the keyword after an O number.
+  void ParseOKeyword() {
+    SkipSpaces();
+    std::size_t end = pos_;
+    while (end < text_.size() && IsAlpha(text_[end])) ++end;
+    if (end - pos_ < 2) return;  // a single letter is the next word
+    for (std::size_t i = pos_; i < end; ++i) {
+      block_->o_keyword += static_cast<char>(text_[i] | 0x20);
+    }
+    pos_ = end;
+  }
+
+  std::string_view text_;
+  const std::string& source_name_;
+  int line_;
+  Block* block_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+Status ParseLine(std::string_view line_text, const std::string& source_name, int line,
+                 Block* block) {
+  block->raw.assign(line_text.data(), line_text.size());
+  block->line = line;
+  block->kind = Block::Kind::kCode;
+  block->block_delete = false;
+  block->words.clear();
+  block->comments.clear();
+  block->o_keyword.clear();
+  return LineParser(block->raw, source_name, line, block).Parse();
+}
+
+Status ParseBlocks(std::string_view text, const std::string& source_name, Program* program) {
+  program->source_name = source_name;
+  program->blocks.clear();
+  std::size_t num_lf = 0;
+  std::size_t num_crlf = 0;
+  std::size_t pos = 0;
+  int line = 0;
+  while (pos < text.size()) {
+    ++line;
+    const void* found = std::memchr(text.data() + pos, '\n', text.size() - pos);
+    std::size_t end = found ? static_cast<const char*>(found) - text.data() : text.size();
+    LineEnding ending = found ? LineEnding::kLf : LineEnding::kNone;
+    std::size_t next = found ? end + 1 : end;
+    if (found && end > pos && text[end - 1] == '\r') {
+      ending = LineEnding::kCrLf;
+      --end;
+    }
+    if (ending == LineEnding::kLf) ++num_lf;
+    if (ending == LineEnding::kCrLf) ++num_crlf;
+    Block& block = program->blocks.emplace_back();
+    block.ending = ending;
+    Status status = ParseLine(text.substr(pos, end - pos), source_name, line, &block);
+    if (!status.ok()) return status;
+    pos = next;
+  }
+  program->dominant_line_ending = num_crlf > num_lf ? LineEnding::kCrLf : LineEnding::kLf;
+  return Status::Ok();
+}
+
+}  // namespace tpfit

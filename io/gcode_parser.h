@@ -1,0 +1,34 @@
+#pragma once
+// Parser layer: G-code text to blocks. It keeps every block's raw text, its
+// line ending, comments and each number's printed text, and checks only the
+// lexical form (letters, numbers, comments). Meaning is the machine state's
+// job (machine_state.h).
+//
+// Accepted: words with or without spaces (`G1X1.5Y-2`, `G1 X 1.5`), upper or
+// lower case, N and O words, `%` lines, `( )` and `;` comments, a leading
+// `/` (block delete: the block is kept and flagged), CRLF or LF, no final
+// newline, `$` controller lines (kept as Kind::kController, not parsed).
+// Rejected with "file:line:column: what": a letter that is no RS274 word,
+// a letter without a number, a malformed number (`1.2.3`, exponent
+// notation), a number that is not finite or overflows (`nan`, `inf`,
+// `1e400`), an unclosed `(` comment, parameters `#` and expressions `[ ]`.
+
+#include <string>
+#include <string_view>
+
+#include "base/status.h"
+#include "io/program.h"
+
+namespace tpfit {
+
+// Replaces program->blocks and program->dominant_line_ending;
+// program->source_name is set to `source_name`.
+[[nodiscard]] Status ParseBlocks(std::string_view text, const std::string& source_name,
+                                 Program* program);
+
+// Parses one line (without terminator) into `block` (raw, kind, words,
+// comments). `line` is used in messages only.
+[[nodiscard]] Status ParseLine(std::string_view line_text, const std::string& source_name,
+                               int line, Block* block);
+
+}  // namespace tpfit

@@ -1,0 +1,138 @@
+// Parser layer alone: text to blocks (no machine state).
+#include "io/gcode_parser.h"
+
+#include <gtest/gtest.h>
+
+namespace tpfit {
+namespace {
+
+Program Parse(const std::string& text) {
+  Program program;
+  const Status status = ParseBlocks(text, "t.ngc", &program);
+  EXPECT_TRUE(status.ok()) << status.message();
+  return program;
+}
+
+std::string ParseError(const std::string& text) {
+  Program program;
+  const Status status = ParseBlocks(text, "t.ngc", &program);
+  EXPECT_FALSE(status.ok()) << "accepted: " << text;
+  EXPECT_EQ(status.code(), StatusCode::kInvalidInput);
+  return status.message();
+}
+
+TEST(GcodeParser, SplitsWordsWrittenWithoutSpaces) {
+  const Program p = Parse("G1X1.5Y-2\n");
+  ASSERT_EQ(p.blocks.size(), 1u);
+  const Block& b = p.blocks[0];
+  ASSERT_EQ(b.words.size(), 3u);
+  EXPECT_EQ(b.words[0].letter, 'G');
+  EXPECT_EQ(b.words[0].value, 1.0);
+  EXPECT_EQ(b.words[1].letter, 'X');
+  EXPECT_EQ(b.words[1].value, 1.5);
+  EXPECT_EQ(b.words[1].column, 3u);
+  EXPECT_EQ(b.words[2].letter, 'Y');
+  EXPECT_EQ(b.words[2].value, -2.0);
+  EXPECT_EQ(b.words[2].column, 7u);
+  EXPECT_EQ(b.NumberText(b.words[2]), "-2");
+}
+
+TEST(GcodeParser, AcceptsLowerCaseAndSpacesBetweenLetterAndNumber) {
+  const Program p = Parse("g01 x 1.25 y+.5\n");
+  const Block& b = p.blocks[0];
+  ASSERT_EQ(b.words.size(), 3u);
+  EXPECT_EQ(b.words[1].letter, 'X');
+  EXPECT_EQ(b.words[1].value, 1.25);
+  EXPECT_EQ(b.words[2].value, 0.5);
+  EXPECT_EQ(b.NumberText(b.words[0]), "01");
+  EXPECT_EQ(b.NumberText(b.words[2]), "+.5");
+}
+
+TEST(GcodeParser, KeepsEachNumbersPrintedText) {
+  const Program p = Parse("X1.50000 Y-0.0 Z10.\n");
+  const Block& b = p.blocks[0];
+  EXPECT_EQ(b.NumberText(b.words[0]), "1.50000");
+  EXPECT_EQ(b.NumberText(b.words[1]), "-0.0");
+  EXPECT_EQ(b.NumberText(b.words[2]), "10.");
+  EXPECT_EQ(b.words[2].value, 10.0);
+}
+
+TEST(GcodeParser, KeepsRawTextAndBothCommentKinds) {
+  const std::string line = "N20 G0 X0  (rapid to start) Y1 ; tail note";
+  const Program p = Parse(line + "\n");
+  const Block& b = p.blocks[0];
+  EXPECT_EQ(b.raw, line);
+  ASSERT_EQ(b.comments.size(), 2u);
+  EXPECT_EQ(b.comments[0], "rapid to start");
+  EXPECT_EQ(b.comments[1], " tail note");
+  ASSERT_EQ(b.words.size(), 4u);
+  EXPECT_EQ(b.words[0].letter, 'N');
+  EXPECT_EQ(b.words[0].value, 20.0);
+  EXPECT_EQ(b.words[3].letter, 'Y');
+}
+
+TEST(GcodeParser, RecognisesPercentControllerAndBlockDeleteLines) {
+  const Program p = Parse("%\n$H\n/G1 X1\n  % \nO100 sub\n");
+  ASSERT_EQ(p.blocks.size(), 5u);
+  EXPECT_EQ(p.blocks[0].kind, Block::Kind::kPercent);
+  EXPECT_EQ(p.blocks[1].kind, Block::Kind::kController);
+  EXPECT_TRUE(p.blocks[1].words.empty());
+  EXPECT_TRUE(p.blocks[2].block_delete);
+  EXPECT_EQ(p.blocks[2].words.size(), 2u);
+  EXPECT_EQ(p.blocks[3].kind, Block::Kind::kPercent);
+  EXPECT_EQ(p.blocks[4].words[0].letter, 'O');
+  EXPECT_EQ(p.blocks[4].o_keyword, "sub");
+}
+
+TEST(GcodeParser, RemembersLineEndingsAndMissingFinalNewline) {
+  const Program p = Parse("G0 X1\r\nG1 X2\r\n\r\nG1 X3");
+  ASSERT_EQ(p.blocks.size(), 4u);
+  EXPECT_EQ(p.blocks[0].ending, LineEnding::kCrLf);
+  EXPECT_EQ(p.blocks[0].raw, "G0 X1");
+  EXPECT_EQ(p.blocks[2].raw, "");
+  EXPECT_EQ(p.blocks[3].ending, LineEnding::kNone);
+  EXPECT_EQ(p.blocks[3].line, 4);
+  EXPECT_EQ(p.dominant_line_ending, LineEnding::kCrLf);
+}
+
+TEST(GcodeParser, EmptyTextHasNoBlocks) {
+  EXPECT_TRUE(Parse("").blocks.empty());
+  EXPECT_EQ(Parse("\n").blocks.size(), 1u);
+}
+
+TEST(GcodeParser, RejectsUnknownLetterAtItsColumn) {
+  EXPECT_EQ(ParseError("G1 X1\nG1 X2 E5\n"), "t.ngc:2:7: unknown word letter 'E'");
+}
+
+TEST(GcodeParser, RejectsMalformedNumber) {
+  EXPECT_EQ(ParseError("G1 X1.2.3\n"), "t.ngc:1:4: malformed number '1.2.3' after 'X'");
+  EXPECT_EQ(ParseError("G1 X1e3\n"), "t.ngc:1:4: malformed number '1e3' after 'X'");
+}
+
+TEST(GcodeParser, RejectsLetterWithoutNumber) {
+  EXPECT_EQ(ParseError("G1 X Y2\n"), "t.ngc:1:4: missing number after 'X'");
+  EXPECT_EQ(ParseError("G1 Y-\n"), "t.ngc:1:4: missing number after 'Y'");
+}
+
+TEST(GcodeParser, RejectsNanAndInfinity) {
+  EXPECT_EQ(ParseError("G1 Xnan\n"), "t.ngc:1:4: number after 'X' is not finite: 'nan'");
+  EXPECT_EQ(ParseError("G1 Y-inf\n"), "t.ngc:1:4: number after 'Y' is not finite: '-inf'");
+}
+
+TEST(GcodeParser, RejectsNumbersThatOverflowToInfinity) {
+  EXPECT_EQ(ParseError("G1 Z1e400\n"),
+            "t.ngc:1:4: number '1e400' after 'Z' overflows (out of range for a double)");
+  const std::string huge(400, '9');
+  EXPECT_EQ(ParseError("G1 Z" + huge + "\n"),
+            "t.ngc:1:4: number '" + huge + "' after 'Z' overflows (out of range for a double)");
+}
+
+TEST(GcodeParser, RejectsUnclosedCommentAndParameters) {
+  EXPECT_EQ(ParseError("G0 X1 (open\n"), "t.ngc:1:7: unclosed comment '('");
+  EXPECT_EQ(ParseError("#1=2\n"),
+            "t.ngc:1:1: unsupported '#': parameters and expressions are not supported");
+  EXPECT_EQ(ParseError("G1 X[1+2]\n"), "t.ngc:1:4: missing number after 'X'");
+}
+
+}  // namespace
+}  // namespace tpfit
