@@ -1,0 +1,100 @@
+#include "pipeline/fit_output.h"
+
+#include <cmath>
+
+#include "io/dialects/g1_dialect.h"
+#include "io/dialects/number_format.h"
+#include "pipeline/subsection_fit.h"
+
+namespace tpfit {
+namespace {
+
+// A point as a reader of the printed text gets it back (mm).
+Eigen::Vector3d Printed(const Eigen::Vector3d& p_mm, const GcodeFormat& format) {
+  Eigen::Vector3d out;
+  for (int a = 0; a < 3; ++a) {
+    const double v = RoundToDecimals(FromMillimetres(p_mm[a], format.units),
+                                     format.coordinate_decimals);
+    out[a] = ToMillimetres(v, format.units);
+  }
+  return out;
+}
+
+// Largest distance printing moves a point: half a unit of the last decimal
+// on each axis.
+double PrintingErrorMm(const GcodeFormat& format) {
+  return std::sqrt(3.0) * 0.5 * ToMillimetres(std::pow(10.0, -format.coordinate_decimals),
+                                              format.units);
+}
+
+// The printed chord polyline of a piece in the g1 dialect.
+BSplineCurve PrintedChords(const BSplineCurve& curve, const G1DialectOptions& g1,
+                           const GcodeFormat& format) {
+  std::vector<Eigen::Vector3d> points;
+  for (double u : G1CutParameters(curve, g1)) {
+    const Eigen::Vector3d p = Printed(curve.Evaluate(u), format);
+    if (points.empty() || (p - points.back()).squaredNorm() > 0.0) points.push_back(p);
+  }
+  if (points.size() == 1) points.push_back(points.front());
+  return PolylineCurve(points);
+}
+
+// The spline with its control points as printed.
+BSplineCurve PrintedSpline(BSplineCurve curve, const GcodeFormat& format) {
+  for (Eigen::Vector3d& p : curve.control_points) p = Printed(p, format);
+  return curve;
+}
+
+}  // namespace
+
+Status MakeDialectOptions(const Program& program, const FitPipelineOptions& options,
+                          SplineDialect dialect, int coordinate_decimals,
+                          SplineDialectOptions* out) {
+  *out = SplineDialectOptions();
+  out->dialect = dialect;
+  out->format.units = program.units;
+  out->format.coordinate_decimals = coordinate_decimals;
+  const double printing = PrintingErrorMm(out->format);
+  const double chord = options.tolerance_mm * options.chord_share - printing;
+  if (!(chord > 0.0)) {
+    return Status::InvalidInput(
+        "tolerance " + std::to_string(options.tolerance_mm) +
+        " mm is too small for " + std::to_string(coordinate_decimals) +
+        " printed decimals (printing alone moves points by up to " + std::to_string(printing) +
+        " mm); use more --decimals or a larger --tolerance");
+  }
+  out->g1.chord_tolerance_mm = chord;
+  std::string why;
+  if (!out->IsValid(&why)) return Status::InvalidInput("output options: " + why);
+  return Status::Ok();
+}
+
+Status BuildRunOutput(const Program& program, std::size_t run_index, const RunFitResult& fit,
+                      const FitPipelineOptions& options, const SplineDialectOptions& dialect,
+                      RunOutput* out) {
+  *out = RunOutput();
+  const G1Run& run = program.toolpath.runs[run_index];
+  SplineDialectOptions g1_only = dialect;
+  g1_only.dialect = SplineDialect::kG1;
+  // Consecutive pieces of the same output kind are written together.
+  std::size_t i = 0;
+  while (i < fit.pieces.size()) {
+    const bool polyline = fit.pieces[i].curve.degree == 1;
+    std::vector<SplinePiece> group;
+    for (; i < fit.pieces.size() && (fit.pieces[i].curve.degree == 1) == polyline; ++i) {
+      group.push_back({fit.pieces[i].curve, fit.pieces[i].feed_mm_per_min});
+      const BSplineCurve& c = fit.pieces[i].curve;
+      if (polyline || dialect.dialect == SplineDialect::kG1) {
+        out->output_geometry.push_back(PrintedChords(c, dialect.g1, dialect.format));
+      } else {
+        out->output_geometry.push_back(PrintedSpline(c, dialect.format));
+      }
+    }
+    const SplineDialectOptions& o = polyline ? g1_only : dialect;
+    if (Status s = WriteSplineDialect(group, o, &out->lines); !s.ok()) return s;
+  }
+  out->check = CheckTolerance(out->output_geometry, run.points_mm, options.tolerance_mm);
+  return Status::Ok();
+}
+
+}  // namespace tpfit

@@ -1,0 +1,34 @@
+#include "pipeline/fit_pipeline_options.h"
+
+#include <cmath>
+
+namespace tpfit {
+
+bool FitPipelineOptions::IsValid(std::string* why) const {
+  auto fail = [why](const std::string& w) {
+    if (why != nullptr) *why = w;
+    return false;
+  };
+  if (!(tolerance_mm > 0.0) || !std::isfinite(tolerance_mm)) {
+    return fail("tolerance_mm must be a positive number");
+  }
+  if (!(chord_share > 0.0 && chord_share < 1.0)) return fail("chord_share must be in (0, 1)");
+  if (!(sample_fit_share > 0.0 && sample_fit_share <= 1.0)) {
+    return fail("sample_fit_share must be in (0, 1]");
+  }
+  if (!(prefit.control_points_per_point > 0.0 && prefit.control_points_per_point <= 1.0)) {
+    return fail("prefit.control_points_per_point must be in (0, 1]");
+  }
+  if (!(resample.samples_per_point > 0.0) || resample.min_samples < 4 ||
+      !(resample.flat_curvature_factor > 0.0) || resample.density_stations_per_span < 2) {
+    return fail("resample options out of range");
+  }
+  if (threads < 0) return fail("threads must be >= 0");
+  if (fitter != "ceres" && fitter != "occ-bsc" && fitter != "occ-p2b" && fitter != "occ-var") {
+    return fail("unknown fitter '" + fitter + "'");
+  }
+  return preprocess.IsValid(why) && prefit.fit.IsValid(why) && c2_fit.IsValid(why) &&
+         blend.IsValid(why);
+}
+
+}  // namespace tpfit

@@ -1,0 +1,73 @@
+#include "pipeline/fit_toolpath.h"
+
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "pipeline/fitter_factory.h"
+
+namespace tpfit {
+
+void ParallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& task) {
+  int n = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  n = std::max(1, std::min<int>(n, static_cast<int>(count)));
+  if (n <= 1) {
+    for (std::size_t i = 0; i < count; ++i) task(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> workers;
+  for (int t = 0; t < n; ++t) {
+    workers.emplace_back([&]() {
+      for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) task(i);
+    });
+  }
+  for (std::thread& w : workers) w.join();
+}
+
+ToolPathFitResult FitToolPath(const ToolPath& toolpath, const FitPipelineOptions& options,
+                              const FitProgressFn& progress) {
+  std::string why;
+  CHECK(options.IsValid(&why)) << why;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::unique_ptr<CurveFitter> fitter = MakeFitter(options.fitter, options.c2_fit);
+  CHECK(fitter != nullptr) << "fitter " << options.fitter << " is not built in";
+  const std::size_t num_runs = toolpath.runs.size();
+
+  std::vector<RunPlan> plans(num_runs);
+  ParallelFor(num_runs, options.threads,
+              [&](std::size_t r) { plans[r] = PlanRun(toolpath.runs[r], options); });
+
+  // Every span of every run is one work item.
+  std::vector<std::pair<std::size_t, std::size_t>> items;
+  for (std::size_t r = 0; r < num_runs; ++r) {
+    for (std::size_t s = 0; s < plans[r].spans.size(); ++s) items.push_back({r, s});
+  }
+  std::vector<std::vector<SpanFitResult>> spans(num_runs);
+  for (std::size_t r = 0; r < num_runs; ++r) spans[r].resize(plans[r].spans.size());
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  ParallelFor(items.size(), options.threads, [&](std::size_t i) {
+    const auto [r, s] = items[i];
+    spans[r][s] = FitSpan(toolpath.runs[r], plans[r], s, options, *fitter);
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(++done, items.size());
+    }
+  });
+
+  ToolPathFitResult result;
+  result.runs.resize(num_runs);
+  for (std::size_t r = 0; r < num_runs; ++r) {
+    result.runs[r] = AssembleRun(toolpath.runs[r], plans[r], std::move(spans[r]));
+    AccumulateStats(result.runs[r].stats, &result.totals);
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace tpfit

@@ -1,0 +1,171 @@
+#include "pipeline/run_fit.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "pipeline/blend_stage.h"
+#include "pipeline/hbp_three_point_arc.h"
+
+namespace tpfit {
+namespace {
+
+// Triples closer to collinear than this sine use the chord as tangent.
+constexpr double kTangentCollinearSine = 1e-9;
+
+double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The tangent both neighbours are given at a soft break: the mean of the
+// three-point-arc tangents of the smoothed points on either side.
+Eigen::Vector3d SoftBreakTangent(const std::vector<Eigen::Vector3d>& left,
+                                 const std::vector<Eigen::Vector3d>& right) {
+  const std::size_t n = left.size();
+  const Eigen::Vector3d in = n >= 3 ? IncomingArcTangent(left[n - 3], left[n - 2], left[n - 1],
+                                                         kTangentCollinearSine)
+                                    : (left[n - 1] - left[n - 2]).normalized();
+  const Eigen::Vector3d out = right.size() >= 3
+                                  ? OutgoingArcTangent(right[0], right[1], right[2],
+                                                       kTangentCollinearSine)
+                                  : (right[1] - right[0]).normalized();
+  const Eigen::Vector3d sum = in + out;
+  // Opposite tangents (a reversal that was not a hard break): no constraint.
+  return sum.norm() > 1e-6 ? sum.normalized() : Eigen::Vector3d::Zero();
+}
+
+
+}  // namespace
+
+void AccumulateStats(const RunFitStats& s, RunFitStats* total) {
+  total->input_points += s.input_points;
+  total->reduced_points += s.reduced_points;
+  total->hbps += s.hbps;
+  total->subsections += s.subsections;
+  total->cubic_subsections += s.cubic_subsections;
+  total->direct_fallbacks += s.direct_fallbacks;
+  total->polyline_subsections += s.polyline_subsections;
+  total->soft_breaks += s.soft_breaks;
+  total->blends += s.blends;
+  total->blend_failures += s.blend_failures;
+  total->control_points += s.control_points;
+  total->max_g2_position_gap_mm = std::max(total->max_g2_position_gap_mm, s.max_g2_position_gap_mm);
+  total->max_g2_tangent_angle_rad =
+      std::max(total->max_g2_tangent_angle_rad, s.max_g2_tangent_angle_rad);
+  total->max_g2_curvature_relative =
+      std::max(total->max_g2_curvature_relative, s.max_g2_curvature_relative);
+  total->preprocess_s += s.preprocess_s;
+  total->fit_s += s.fit_s;
+  total->blend_s += s.blend_s;
+}
+
+RunPlan PlanRun(const G1Run& run, const FitPipelineOptions& options) {
+  RunPlan plan;
+  plan.pre = PreprocessRun(run, options.preprocess);
+  const std::vector<Subsection>& subs = plan.pre.subsections;
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    if (s == 0 || subs[s].starts_at_hbp) {
+      RunPlan::Span span;
+      span.first_subsection = s;
+      const std::size_t first_original = plan.pre.hbp.reduced_indices[subs[s].first];
+      if (first_original < run.feed_mm_per_min.size()) {
+        span.feed_mm_per_min = run.feed_mm_per_min[first_original];
+      }
+      plan.spans.push_back(span);
+    }
+    plan.spans.back().last_subsection = s;
+  }
+  return plan;
+}
+
+SpanFitResult FitSpan(const G1Run& run, const RunPlan& plan, std::size_t span_index,
+                      const FitPipelineOptions& options, const CurveFitter& c2_fitter) {
+  (void)run;
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunPlan::Span& span = plan.spans[span_index];
+  const PreprocessedRun& pre = plan.pre;
+  SpanFitResult out;
+  // Tangents at the soft breaks inside the span, shared by both neighbours.
+  std::vector<Eigen::Vector3d> tangents;
+  for (std::size_t s = span.first_subsection; s < span.last_subsection; ++s) {
+    tangents.push_back(SoftBreakTangent(pre.smoothed[s], pre.smoothed[s + 1]));
+  }
+  for (std::size_t s = span.first_subsection; s <= span.last_subsection; ++s) {
+    const Subsection& sub = pre.subsections[s];
+    SubsectionFitInput input;
+    input.original.assign(pre.reduced_points.begin() + sub.first,
+                          pre.reduced_points.begin() + sub.last + 1);
+    input.smoothed = pre.smoothed[s];
+    const std::size_t k = s - span.first_subsection;
+    if (s > span.first_subsection && tangents[k - 1].squaredNorm() > 0.0) {
+      input.start_tangent = tangents[k - 1];
+    }
+    if (s < span.last_subsection && tangents[k].squaredNorm() > 0.0) {
+      input.end_tangent = tangents[k];
+    }
+    const SubsectionFitResult fit = FitSubsection(options, c2_fitter, input);
+    FittedPiece piece;
+    piece.kind = fit.path == SubsectionFitPath::kPolyline ? FittedPiece::Kind::kPolyline
+                                                          : FittedPiece::Kind::kSubsection;
+    piece.curve = fit.curve;
+    piece.feed_mm_per_min = span.feed_mm_per_min;
+    piece.first_point = pre.hbp.reduced_indices[sub.first];
+    piece.last_point = pre.hbp.reduced_indices[sub.last];
+    switch (fit.path) {
+      case SubsectionFitPath::kSmoothedResampled:
+        ++out.stats.cubic_subsections;
+        break;
+      case SubsectionFitPath::kDirect:
+        ++out.stats.cubic_subsections;
+        ++out.stats.direct_fallbacks;
+        break;
+      case SubsectionFitPath::kPolyline:
+        ++out.stats.polyline_subsections;
+        if (sub.num_points() > 2) {
+          out.notes.push_back("points " + std::to_string(piece.first_point) + "-" +
+                              std::to_string(piece.last_point) + " kept as G1: " + fit.message);
+        }
+        break;
+    }
+    out.pieces.push_back(std::move(piece));
+  }
+  out.stats.soft_breaks = span.last_subsection - span.first_subsection;
+  out.stats.fit_s = SecondsSince(t0);
+  if (options.blend_enabled) {
+    const auto tb = std::chrono::steady_clock::now();
+    BlendSoftBreaks(options, pre.reduced_points, pre.hbp.reduced_indices, &out.pieces, &out.stats,
+                    &out.notes);
+    out.stats.blend_s = SecondsSince(tb);
+  }
+  for (const FittedPiece& p : out.pieces) {
+    if (p.curve.degree == 3) out.stats.control_points += p.curve.control_points.size();
+  }
+  return out;
+}
+
+RunFitResult AssembleRun(const G1Run& run, const RunPlan& plan, std::vector<SpanFitResult> spans) {
+  RunFitResult result;
+  result.stats.input_points = run.points_mm.size();
+  result.stats.reduced_points = plan.pre.reduced_points.size();
+  result.stats.hbps = plan.pre.hbp.hbp_positions.size();
+  result.stats.subsections = plan.pre.subsections.size();
+  result.stats.preprocess_s = plan.pre.stats.hbp_time_s + plan.pre.stats.subsection_time_s +
+                              plan.pre.stats.smoothing_time_s;
+  for (SpanFitResult& s : spans) {
+    AccumulateStats(s.stats, &result.stats);
+    for (FittedPiece& p : s.pieces) result.pieces.push_back(std::move(p));
+    for (std::string& n : s.notes) result.notes.push_back(std::move(n));
+  }
+  return result;
+}
+
+RunFitResult FitRun(const G1Run& run, const FitPipelineOptions& options,
+                    const CurveFitter& c2_fitter) {
+  const RunPlan plan = PlanRun(run, options);
+  std::vector<SpanFitResult> spans;
+  for (std::size_t s = 0; s < plan.spans.size(); ++s) {
+    spans.push_back(FitSpan(run, plan, s, options, c2_fitter));
+  }
+  return AssembleRun(run, plan, std::move(spans));
+}
+
+}  // namespace tpfit

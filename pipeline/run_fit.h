@@ -1,0 +1,90 @@
+#pragma once
+// Fits one G1 run: preprocessing (hard breaks, subsections, smoothing), the
+// per-subsection fit, and G2 blending across every soft break. Between hard
+// breaks the result is one chain of pieces (G2 at blended soft breaks); at
+// hard breaks the corner stays sharp and the break point is kept exactly.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "geometry/bspline_curve.h"
+#include "pipeline/fit_pipeline_options.h"
+#include "pipeline/preprocess.h"
+#include "pipeline/subsection_fit.h"
+#include "solvers/curve_fitter.h"
+#include "toolpath/toolpath.h"
+
+namespace tpfit {
+
+// One output piece: a cubic (fitted or blend) or a degree-1 polyline.
+struct FittedPiece {
+  enum class Kind { kSubsection, kBlend, kPolyline };
+  Kind kind = Kind::kSubsection;
+  BSplineCurve curve;
+  double feed_mm_per_min = 0.0;
+  // Original run point indices the piece covers (first, last inclusive).
+  std::size_t first_point = 0;
+  std::size_t last_point = 0;
+};
+
+struct RunFitStats {
+  std::size_t input_points = 0;      // run points (moves + 1)
+  std::size_t reduced_points = 0;
+  std::size_t hbps = 0;
+  std::size_t subsections = 0;
+  std::size_t cubic_subsections = 0;  // fitted (smoothed or direct)
+  std::size_t direct_fallbacks = 0;
+  std::size_t polyline_subsections = 0;
+  std::size_t soft_breaks = 0;
+  std::size_t blends = 0;            // soft breaks blended G2
+  std::size_t blend_failures = 0;    // soft breaks left G1 (reported)
+  std::size_t control_points = 0;    // over all cubic pieces
+  double max_g2_position_gap_mm = 0.0;
+  double max_g2_tangent_angle_rad = 0.0;
+  double max_g2_curvature_relative = 0.0;
+  double preprocess_s = 0.0;
+  double fit_s = 0.0;
+  double blend_s = 0.0;
+};
+
+struct RunFitResult {
+  std::vector<FittedPiece> pieces;  // in path order, contiguous
+  RunFitStats stats;
+  std::vector<std::string> notes;   // fallbacks and failures, for the report
+};
+
+// The stages are split so that a scheduler can fit the hard-break spans of
+// all runs in parallel: PlanRun (preprocessing), FitSpan per span (spans are
+// independent), AssembleRun. FitRun does the three in order.
+struct RunPlan {
+  PreprocessedRun pre;
+  // Per hard-break span: its subsections [first, last] (indices into
+  // pre.subsections, inclusive) and feed.
+  struct Span {
+    std::size_t first_subsection = 0;
+    std::size_t last_subsection = 0;
+    double feed_mm_per_min = 0.0;
+  };
+  std::vector<Span> spans;
+};
+
+struct SpanFitResult {
+  std::vector<FittedPiece> pieces;
+  RunFitStats stats;  // only the span's counts and times
+  std::vector<std::string> notes;
+};
+
+RunPlan PlanRun(const G1Run& run, const FitPipelineOptions& options);
+// `c2_fitter` must be safe to call from several threads at once (const).
+SpanFitResult FitSpan(const G1Run& run, const RunPlan& plan, std::size_t span,
+                      const FitPipelineOptions& options, const CurveFitter& c2_fitter);
+RunFitResult AssembleRun(const G1Run& run, const RunPlan& plan, std::vector<SpanFitResult> spans);
+
+// Adds counts and times, takes maxima of the G2 defects.
+void AccumulateStats(const RunFitStats& part, RunFitStats* total);
+
+RunFitResult FitRun(const G1Run& run, const FitPipelineOptions& options,
+                    const CurveFitter& c2_fitter);
+
+}  // namespace tpfit

@@ -1,0 +1,135 @@
+#include "pipeline/subsection_fit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/point_curve_distance.h"
+#include "geometry/polyline.h"
+#include "pipeline/resample.h"
+#include "solvers/control_point_fit.h"
+#include "solvers/knot_vector.h"
+
+namespace tpfit {
+namespace {
+
+// B-Spline0: a C1 cubic (double interior knots) through the smoothed points,
+// ends fixed, the soft-break tangents imposed.
+std::optional<BSplineCurve> Prefit(const PrefitOptions& options, const SubsectionFitInput& input) {
+  const std::vector<Eigen::Vector3d>& data = input.smoothed;
+  const int n = static_cast<int>(data.size());
+  // UniformCubicKnots(m) has m - 4 interior knots; doubling them gives
+  // 2m - 4 control points.
+  const int target = std::max(4, static_cast<int>(std::lround(n * options.control_points_per_point)));
+  const int m = std::max(4, (target + 4) / 2);
+  ControlPointFitInput fit;
+  fit.points = data;
+  fit.parameters = ChordLengthParameters(data);
+  fit.knots = UniformCubicKnots(m);
+  fit.double_interior_knots = true;
+  fit.start_tangent = input.start_tangent;
+  fit.end_tangent = input.end_tangent;
+  const ControlPointFitOutput out = FitControlPoints(options.fit, fit);
+  if (!out.usable) return std::nullopt;
+  return out.curve;
+}
+
+FitRequest MakeRequest(const std::vector<Eigen::Vector3d>& points, double tolerance_mm,
+                       const SubsectionFitInput& input) {
+  FitRequest r;
+  r.points = points;
+  r.tolerance_mm = tolerance_mm;
+  r.start_tangent = input.start_tangent;
+  r.end_tangent = input.end_tangent;
+  return r;
+}
+
+bool IsCubicCurve(const BSplineCurve& c) {
+  std::string why;
+  return c.degree == 3 && c.IsValid(&why);
+}
+
+}  // namespace
+
+const char* SubsectionFitPathName(SubsectionFitPath path) {
+  switch (path) {
+    case SubsectionFitPath::kSmoothedResampled:
+      return "smoothed_resampled";
+    case SubsectionFitPath::kDirect:
+      return "direct";
+    case SubsectionFitPath::kPolyline:
+      return "polyline";
+  }
+  return "?";
+}
+
+BSplineCurve PolylineCurve(const std::vector<Eigen::Vector3d>& points) {
+  BSplineCurve c;
+  c.degree = 1;
+  c.control_points = points;
+  const std::vector<double> t = ChordLengthParameters(points);
+  c.knots.reserve(points.size() + 2);
+  c.knots.push_back(0.0);
+  for (double v : t) c.knots.push_back(v);
+  c.knots.push_back(1.0);
+  return c;
+}
+
+double MaxDeviation(const BSplineCurve& curve, const std::vector<Eigen::Vector3d>& points) {
+  double worst = 0.0;
+  for (double d : DistancesToCurve(curve, points)) worst = std::max(worst, d);
+  return worst;
+}
+
+SubsectionFitResult FitSubsection(const FitPipelineOptions& options, const CurveFitter& c2_fitter,
+                                  const SubsectionFitInput& input) {
+  const double tolerance = options.FitToleranceMm();
+  SubsectionFitResult result;
+  const int n = static_cast<int>(input.original.size());
+  if (n >= 3) {
+    // The paper's path: smoothed points -> B-Spline0 -> samples -> B-Spline1.
+    std::vector<Eigen::Vector3d> samples = input.smoothed;
+    std::optional<BSplineCurve> prefit;
+    if (options.prefit.enabled && n >= 4) prefit = Prefit(options.prefit, input);
+    if (prefit) {
+      samples = ResampleByChordDeviation(*prefit, ResampleCount(n, options.resample),
+                                         options.resample);
+    }
+    const FitResult c2 =
+        c2_fitter.Fit(MakeRequest(samples, tolerance * options.sample_fit_share, input));
+    if (c2.usable && IsCubicCurve(c2.curve)) {
+      const double deviation = MaxDeviation(c2.curve, input.original);
+      if (deviation <= tolerance) {
+        result.path = SubsectionFitPath::kSmoothedResampled;
+        result.curve = c2.curve;
+        result.max_deviation_mm = deviation;
+        result.num_samples = static_cast<int>(samples.size());
+        return result;
+      }
+      result.message = "smoothed fit off by " + std::to_string(deviation) + " mm; ";
+    } else {
+      result.message = "smoothed fit failed (" + c2.message + "); ";
+    }
+    // Fallback: the C2 fitter on the original points.
+    const FitResult direct = c2_fitter.Fit(MakeRequest(input.original, tolerance, input));
+    if (direct.usable && IsCubicCurve(direct.curve)) {
+      const double deviation = MaxDeviation(direct.curve, input.original);
+      if (deviation <= tolerance) {
+        result.path = SubsectionFitPath::kDirect;
+        result.curve = direct.curve;
+        result.max_deviation_mm = deviation;
+        return result;
+      }
+      result.message += "direct fit off by " + std::to_string(deviation) + " mm";
+    } else {
+      result.message += "direct fit failed (" + direct.message + ")";
+    }
+  } else {
+    result.message = "fewer than 3 points";
+  }
+  result.path = SubsectionFitPath::kPolyline;
+  result.curve = PolylineCurve(input.original);
+  result.max_deviation_mm = 0.0;
+  return result;
+}
+
+}  // namespace tpfit
