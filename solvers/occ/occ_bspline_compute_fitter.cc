@@ -33,8 +33,9 @@ OccBSplineComputeFitter::OccBSplineComputeFitter(const OccBSplineComputeOptions&
 
 FitResult OccBSplineComputeFitter::Fit(const FitRequest& request) const {
   const OccBSplineComputeOptions& o = options_;
-  return RunGuardedOccFit(Name(), request, [&o](const FitRequest& req, FitResult* result,
-                                                std::string* failure) {
+  return RunGuardedOccFit(Name(), request, [&o](const FitRequest& req, OccFitOutput* out) {
+    FitResult* result = &out->result;
+    std::string* failure = &out->failure;
     const OccEndConstraints ends = OccEndConstraintsFor(req);
     if (!ends.note.empty()) AppendFitNote(ends.note, result);
     const AppDef_MultiLine line = BuildOccMultiLine(req, ends);
@@ -51,6 +52,11 @@ FitResult OccBSplineComputeFitter::Fit(const FitRequest& request) const {
     result->reported_max_error_mm = error_3d;
     if (!bsc.IsAllApproximated()) AppendFitNote("OCC: not all points approximated", result);
     if (!bsc.IsToleranceReached()) AppendFitNote("OCC: tolerance not reached", result);
+    const TColStd_Array1OfReal& parameters = bsc.Parameters();
+    for (int i = parameters.Lower(); i <= parameters.Upper(); ++i) {
+      out->point_parameters.push_back(parameters(i));
+    }
+    if (out->point_parameters.size() != req.points.size()) out->point_parameters.clear();
     return TryConvertMultiBSpCurve(bsc.Value(), 1, &result->curve, failure);
   });
 }

@@ -37,7 +37,8 @@ bool RequestIsUsable(const FitRequest& request, std::string* why) {
 }
 
 // The known "success" failure modes: keep the curve, say what is wrong.
-void NoteBadSuccess(const FitRequest& request, FitResult* result) {
+void NoteBadSuccess(const FitRequest& request, const std::vector<double>& point_parameters,
+                    FitResult* result) {
   const int poles = result->curve.NumControlPoints();
   const int points = static_cast<int>(request.points.size());
   if (poles >= points) {
@@ -46,7 +47,7 @@ void NoteBadSuccess(const FitRequest& request, FitResult* result) {
          << " data points";
     AppendFitNote(note.str(), result);
   }
-  const double estimate = EstimateMaxDeviationMm(result->curve, request.points);
+  const double estimate = EstimateMaxDeviationMm(result->curve, request.points, point_parameters);
   if (estimate > kFarAboveToleranceFactor * request.tolerance_mm) {
     std::ostringstream note;
     note << "reported done but estimated max deviation " << estimate << " mm is far above "
@@ -65,15 +66,15 @@ void AppendFitNote(const std::string& note, FitResult* result) {
 FitResult RunGuardedOccFit(const std::string& fitter_name, const FitRequest& request,
                            const OccFitBody& body) {
   const auto start = std::chrono::steady_clock::now();
-  FitResult result;
-  std::string failure;
+  OccFitOutput out;
+  std::string& failure = out.failure;
   bool produced = false;
   if (!RequestIsUsable(request, &failure)) {
     failure = "invalid request: " + failure;
   } else {
     try {
-      produced = body(request, &result, &failure);
-      if (produced) NoteBadSuccess(request, &result);
+      produced = body(request, &out);
+      if (produced) NoteBadSuccess(request, out.point_parameters, &out.result);
     } catch (const Standard_Failure& e) {
       produced = false;
       failure = DescribeOccFailure(e);
@@ -85,6 +86,7 @@ FitResult RunGuardedOccFit(const std::string& fitter_name, const FitRequest& req
       failure = "unknown exception";
     }
   }
+  FitResult& result = out.result;
   if (produced) {
     result.usable = true;
     if (!result.message.empty()) result.message = fitter_name + ": " + result.message;

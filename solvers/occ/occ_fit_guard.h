@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "solvers/curve_fitter.h"
 
@@ -21,11 +22,18 @@ namespace tpfit {
 // "far above tolerance" in the message.
 constexpr double kFarAboveToleranceFactor = 2.0;
 
-// The fitter-specific part: fills result->curve (and, where OCC reports them,
-// reported_max_error_mm and notes via AppendFitNote). Returns false with
-// *failure set when OCC did not produce a curve. May throw OCC exceptions.
-using OccFitBody = std::function<bool(const FitRequest& request, FitResult* result,
-                                      std::string* failure)>;
+// What the fitter-specific part hands back besides the FitResult.
+struct OccFitOutput {
+  FitResult result;  // curve, reported_max_error_mm, notes (via AppendFitNote)
+  // One curve parameter per data point if OCC exposes them (else empty):
+  // lets the deviation estimate find foot points on looping curves.
+  std::vector<double> point_parameters;
+  std::string failure;  // why no curve was produced
+};
+
+// The fitter-specific part: fills out->result.curve etc. Returns false with
+// out->failure set when OCC did not produce a curve. May throw OCC exceptions.
+using OccFitBody = std::function<bool(const FitRequest& request, OccFitOutput* out)>;
 
 FitResult RunGuardedOccFit(const std::string& fitter_name, const FitRequest& request,
                            const OccFitBody& body);

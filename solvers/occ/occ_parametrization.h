@@ -3,6 +3,9 @@
 
 #include <Approx_ParametrizationType.hxx>
 
+#include <Eigen/Core>
+#include <vector>
+
 namespace tpfit {
 
 // How OCC assigns initial parameters to the data points.
@@ -23,5 +26,11 @@ inline Approx_ParametrizationType ToOccParametrization(OccParametrization p) {
   }
   return Approx_ChordLength;
 }
+
+// The parameters `parametrization` assigns to `points`, scaled to [u0, u1]
+// (first point at u0, last at u1); evenly spaced if all points coincide.
+// Used as foot-point hints where OCC does not expose its parameters.
+std::vector<double> InitialParameters(const std::vector<Eigen::Vector3d>& points,
+                                      OccParametrization parametrization, double u0, double u1);
 
 }  // namespace tpfit

@@ -61,8 +61,9 @@ OccPointsToBSplineFitter::OccPointsToBSplineFitter(const OccPointsToBSplineOptio
 
 FitResult OccPointsToBSplineFitter::Fit(const FitRequest& request) const {
   const OccPointsToBSplineOptions& o = options_;
-  return RunGuardedOccFit(Name(), request, [&o](const FitRequest& req, FitResult* result,
-                                                std::string* failure) {
+  return RunGuardedOccFit(Name(), request, [&o](const FitRequest& req, OccFitOutput* out) {
+    FitResult* result = &out->result;
+    std::string* failure = &out->failure;
     NoteUnsupportedRequest(req, result);
     const TColgp_Array1OfPnt points = ToOccPoints(req.points);
     GeomAPI_PointsToBSpline p2b(points, ToOccParametrization(o.parametrization), kCubic, kCubic,
@@ -71,7 +72,12 @@ FitResult OccPointsToBSplineFitter::Fit(const FitRequest& request) const {
       *failure = "GeomAPI_PointsToBSpline not done";
       return false;
     }
-    return TryConvertOccCurve(p2b.Curve(), &result->curve, failure);
+    if (!TryConvertOccCurve(p2b.Curve(), &result->curve, failure)) return false;
+    // OCC keeps its parameters private: its initial ones are the best hint.
+    out->point_parameters = InitialParameters(req.points, o.parametrization,
+                                              result->curve.StartParameter(),
+                                              result->curve.EndParameter());
+    return true;
   });
 }
 

@@ -6,6 +6,7 @@
 #include <AppParCurves_ConstraintCouple.hxx>
 #include <AppParCurves_HArray1OfConstraintCouple.hxx>
 #include <GeomAbs_Shape.hxx>
+#include <TColStd_HArray1OfReal.hxx>
 
 #include "geometry/bspline_kernel.h"
 #include "solvers/occ/occ_curve_conversion.h"
@@ -70,8 +71,9 @@ OccVariationalFitter::OccVariationalFitter(const OccVariationalOptions& options)
 
 FitResult OccVariationalFitter::Fit(const FitRequest& request) const {
   const OccVariationalOptions& o = options_;
-  return RunGuardedOccFit(Name(), request, [&o](const FitRequest& req, FitResult* result,
-                                                std::string* failure) {
+  return RunGuardedOccFit(Name(), request, [&o](const FitRequest& req, OccFitOutput* out) {
+    FitResult* result = &out->result;
+    std::string* failure = &out->failure;
     const int n = static_cast<int>(req.points.size());
     const OccEndConstraints ends = OccEndConstraintsFor(req);
     if (!ends.note.empty()) AppendFitNote(ends.note, result);
@@ -97,6 +99,12 @@ FitResult OccVariationalFitter::Fit(const FitRequest& request) const {
     }
     result->reported_max_error_mm = var.MaxError();
     result->iterations = o.num_iterations;
+    const Handle(TColStd_HArray1OfReal)& parameters = var.Parameters();
+    if (!parameters.IsNull() && parameters->Length() == n) {
+      for (int i = parameters->Lower(); i <= parameters->Upper(); ++i) {
+        out->point_parameters.push_back(parameters->Value(i));
+      }
+    }
     return TryConvertMultiBSpCurve(var.Value(), 1, &result->curve, failure);
   });
 }
