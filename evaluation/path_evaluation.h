@@ -17,6 +17,7 @@
 #include "evaluation/path_metrics.h"
 #include "evaluation/spline_differentials.h"
 #include "geometry/bspline_curve.h"
+#include "toolpath/spline_piece.h"
 #include "toolpath/toolpath.h"
 
 namespace tpfit {
@@ -55,21 +56,18 @@ PathEvaluation EvaluateToolPath(const ToolPath& path, const EvaluationOptions& o
                                 const std::vector<std::vector<std::size_t>>* corner_points = nullptr,
                                 const EvaluationProgress& progress = nullptr);
 
-// One fitted piece of an output path; consecutive pieces with the same
-// run_index form one run.
-struct SplinePiece {
-  BSplineCurve curve;
-  double feed_mm_per_min = 0.0;
-  std::size_t run_index = 0;
-};
-
+// Output paths are lists of SplinePiece (toolpath/spline_piece.h);
+// consecutive pieces with the same run_index form one run.
 PathEvaluation EvaluateSplinePath(const std::vector<SplinePiece>& pieces,
                                   const EvaluationOptions& options, const MachineLimits& limits,
                                   const std::string& source_name = "",
                                   const EvaluationProgress& progress = nullptr);
 
 // Shared by both: features and metrics of one run's samples. `extra_corners`
-// are station indices.
+// are station indices. On splines, a station at a knot or join whose
+// curvature vector jumps by more than knot_curvature_jump_per_mm is flagged
+// as a C2 discontinuity too (the sampled dk/ds cannot see a jump that falls
+// exactly on a station).
 void ClassifyRun(const EvaluationOptions& options, const InflexionThresholds& thresholds,
                  const std::vector<std::size_t>& extra_corners, EvaluatedRun* run);
 
