@@ -24,8 +24,9 @@ inline bool IsAlpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <=
 
 class LineParser {
  public:
-  LineParser(std::string_view text, const std::string& source_name, int line, Block* block)
-      : text_(text), source_name_(source_name), line_(line), block_(block) {}
+  LineParser(std::string_view text, const std::string& source_name, int line, Block* block,
+             std::vector<Word>* words)
+      : text_(text), source_name_(source_name), line_(line), block_(block), words_(words) {}
 
   Status Parse() {
     SkipSpaces();
@@ -130,7 +131,8 @@ class LineParser {
     word.letter = letter;
     word.column = static_cast<std::uint32_t>(letter_pos + 1);
     word.number_begin = static_cast<std::uint32_t>(begin);
-    word.number_length = static_cast<std::uint32_t>(end - begin);
+    if (end - begin > 0xFFFF) return ErrorAt(letter_pos, "number too long");
+    word.number_length = static_cast<std::uint16_t>(end - begin);
     const char* first = text_.data() + begin;
     if (*first == '+') ++first;  // from_chars does not take a leading '+'
     const auto [ptr, ec] = std::from_chars(first, text_.data() + end, word.value);
@@ -142,7 +144,7 @@ class LineParser {
       return ErrorAt(letter_pos,
                      "malformed number '" + std::string(number) + "' after '" + letter + "'");
     }
-    block_->words.push_back(word);
+    words_->push_back(word);
     pos_ = end;
     if (letter == 'O') ParseOKeyword();
     return Status::Ok();
@@ -164,26 +166,43 @@ class LineParser {
   const std::string& source_name_;
   int line_;
   Block* block_;
+  std::vector<Word>* words_;
   std::size_t pos_ = 0;
 };
 
 }  // namespace
 
 Status ParseLine(std::string_view line_text, const std::string& source_name, int line,
-                 Block* block) {
-  block->raw.assign(line_text.data(), line_text.size());
+                 Block* block, std::vector<Word>* words) {
+  block->raw = line_text;
   block->line = line;
   block->kind = Block::Kind::kCode;
   block->block_delete = false;
-  block->words.clear();
+  block->first_word = static_cast<std::uint32_t>(words->size());
   block->comments.clear();
   block->o_keyword.clear();
-  return LineParser(block->raw, source_name, line, block).Parse();
+  Status status = LineParser(line_text, source_name, line, block, words).Parse();
+  block->num_words = static_cast<std::uint32_t>(words->size() - block->first_word);
+  return status;
 }
 
-Status ParseBlocks(std::string_view text, const std::string& source_name, Program* program) {
+Status ParseBlocks(std::string_view source_text, const std::string& source_name,
+                   Program* program) {
   program->source_name = source_name;
+  program->text = std::make_shared<const std::string>(source_text);
+  const std::string_view text(*program->text);
   program->blocks.clear();
+  program->words.clear();
+  // One block per line: count them first so the block list is allocated once.
+  std::size_t num_lines = 1;
+  for (const char* p = text.data(); (p = static_cast<const char*>(std::memchr(
+                                         p, '\n', text.data() + text.size() - p))) != nullptr;
+       ++p) {
+    ++num_lines;
+  }
+  program->blocks.reserve(num_lines);
+  // About one word per four characters of G-code; a guess, not a limit.
+  program->words.reserve(text.size() / 4 + 16);
   std::size_t num_lf = 0;
   std::size_t num_crlf = 0;
   std::size_t pos = 0;
@@ -202,7 +221,8 @@ Status ParseBlocks(std::string_view text, const std::string& source_name, Progra
     if (ending == LineEnding::kCrLf) ++num_crlf;
     Block& block = program->blocks.emplace_back();
     block.ending = ending;
-    Status status = ParseLine(text.substr(pos, end - pos), source_name, line, &block);
+    Status status =
+        ParseLine(text.substr(pos, end - pos), source_name, line, &block, &program->words);
     if (!status.ok()) return status;
     pos = next;
   }

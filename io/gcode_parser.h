@@ -15,20 +15,23 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "base/status.h"
 #include "io/program.h"
 
 namespace tpfit {
 
-// Replaces program->blocks and program->dominant_line_ending;
-// program->source_name is set to `source_name`.
+// Replaces program->text (a copy of `text`), blocks, words and
+// dominant_line_ending; program->source_name is set to `source_name`.
 [[nodiscard]] Status ParseBlocks(std::string_view text, const std::string& source_name,
                                  Program* program);
 
-// Parses one line (without terminator) into `block` (raw, kind, words,
-// comments). `line` is used in messages only.
+// Parses one line (without terminator) into `block` (raw, kind, comments),
+// appending its words to `words` (block->first_word/num_words index them).
+// block->raw views `line_text`, which must outlive it. `line` is used in
+// messages only.
 [[nodiscard]] Status ParseLine(std::string_view line_text, const std::string& source_name,
-                               int line, Block* block);
+                               int line, Block* block, std::vector<Word>* words);
 
 }  // namespace tpfit

@@ -10,9 +10,10 @@ namespace tpfit {
 Status InterpretBlocks(Program* program) {
   program->moves.clear();
   program->notes.clear();
+  program->moves.reserve(program->blocks.size());
   MachineState state(program->source_name);
   for (std::size_t i = 0; i < program->blocks.size(); ++i) {
-    Status status = state.Execute(program->blocks[i], i, &program->moves, &program->notes);
+    Status status = state.Execute(*program, i, &program->moves, &program->notes);
     if (!status.ok()) return status;
   }
   program->mixed_units = false;

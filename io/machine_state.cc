@@ -58,9 +58,10 @@ Status MachineState::Fail(const Block& block, std::uint32_t column,
       SourceLocation{source_name_, block.line, static_cast<int>(column)}, what);
 }
 
-Status MachineState::CollectWords(const Block& block, BlockWords* words) const {
-  if (!block.words.empty()) words->first_column = block.words.front().column;
-  for (const Word& word : block.words) {
+Status MachineState::CollectWords(const Block& block, WordRange block_words,
+                                  BlockWords* words) const {
+  if (!block_words.empty()) words->first_column = block_words.front().column;
+  for (const Word& word : block_words) {
     if (word.letter == 'G') {
       const std::optional<GCodeInfo> info = LookupGCode(word.value);
       if (!info) {
@@ -68,6 +69,13 @@ Status MachineState::CollectWords(const Block& block, BlockWords* words) const {
                     "unknown G code 'G" + std::string(block.NumberText(word)) + "'");
       }
       BlockWords::Code& slot = words->groups[static_cast<int>(info->group)];
+      // CAM headers write "G00 ... G80": rs274 accepts G80 beside another
+      // motion code, and the other code is the one that sets the mode.
+      if (slot.present && info->group == ModalGroup::kMotion &&
+          (slot.info.code == GCode::kCancelMotion || info->code == GCode::kCancelMotion)) {
+        if (info->code != GCode::kCancelMotion) slot = {true, *info, word.column};
+        continue;
+      }
       if (slot.present) {
         return Fail(block, word.column,
                     "two G codes of the same modal group in one block ('G" +
@@ -344,15 +352,17 @@ Status MachineState::ApplyMotion(const Block& block, const BlockWords& words,
   return Status::Ok();
 }
 
-Status MachineState::Execute(const Block& block, std::size_t block_index, std::vector<Move>* moves,
-                             std::vector<std::string>* notes) {
-  if (block.kind != Block::Kind::kCode || block.words.empty()) return Status::Ok();
+Status MachineState::Execute(const Program& program, std::size_t block_index,
+                             std::vector<Move>* moves, std::vector<std::string>* notes) {
+  const Block& block = program.blocks[block_index];
+  const WordRange block_words = program.WordsOf(block);
+  if (block.kind != Block::Kind::kCode || block_words.empty()) return Status::Ok();
   if (!block.o_keyword.empty()) {
-    return Fail(block, block.words.front().column,
+    return Fail(block, block_words.front().column,
                 "O-word control flow '" + block.o_keyword + "' is not supported");
   }
   BlockWords words;
-  Status status = CollectWords(block, &words);
+  Status status = CollectWords(block, block_words, &words);
   if (!status.ok()) return status;
   ApplyModes(words);
   bool axes_consumed = false;

@@ -37,9 +37,10 @@ class MachineState {
  public:
   explicit MachineState(std::string source_name) : source_name_(std::move(source_name)) {}
 
-  // Interprets `block` (the `block_index`-th of the program). Appends the
-  // move it makes, if any, to `moves` and anything worth telling to `notes`.
-  [[nodiscard]] Status Execute(const Block& block, std::size_t block_index,
+  // Interprets block `block_index` of `program` (its parsed blocks and
+  // words). Appends the move it makes, if any, to `moves` and anything
+  // worth telling to `notes`.
+  [[nodiscard]] Status Execute(const Program& program, std::size_t block_index,
                                std::vector<Move>* moves, std::vector<std::string>* notes);
 
   LengthUnits units() const { return units_; }
@@ -53,7 +54,7 @@ class MachineState {
   struct BlockWords;  // the words of one block, by letter and by modal group
 
   Status Fail(const Block& block, std::uint32_t column, const std::string& what) const;
-  Status CollectWords(const Block& block, BlockWords* words) const;
+  Status CollectWords(const Block& block, WordRange block_words, BlockWords* words) const;
   void ApplyModes(const BlockWords& words);
   Status ApplyNonModal(const BlockWords& words, std::size_t block_index,
                        std::vector<Move>* moves, bool* axes_consumed);

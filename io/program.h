@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,11 +23,27 @@ enum class LineEnding : std::uint8_t { kLf, kCrLf, kNone };
 // One letter-number pair, e.g. `X-2.5`. The letter is upper case; `value` is
 // the number as written (program units, not converted).
 struct Word {
-  char letter = 0;
   double value = 0.0;
-  std::uint32_t column = 0;       // 1-based byte column of the letter in the raw text
-  std::uint32_t number_begin = 0; // 0-based offset of the number's text in the raw text
-  std::uint32_t number_length = 0;
+  std::uint32_t column = 0;        // 1-based byte column of the letter in the raw text
+  std::uint32_t number_begin = 0;  // 0-based offset of the number's text in the raw text
+  std::uint16_t number_length = 0;
+  char letter = 0;
+};
+
+// The words of one block: a view into Program::words.
+class WordRange {
+ public:
+  WordRange(const Word* begin, std::size_t size) : begin_(begin), size_(size) {}
+  const Word* begin() const { return begin_; }
+  const Word* end() const { return begin_ + size_; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const Word& operator[](std::size_t i) const { return begin_[i]; }
+  const Word& front() const { return begin_[0]; }
+
+ private:
+  const Word* begin_;
+  std::size_t size_;
 };
 
 struct Block {
@@ -35,18 +52,21 @@ struct Block {
     kPercent,     // a `%` tape marker line
     kController,  // a `$` controller line (grbl `$H` ...), passed through
   };
-  std::string raw;  // the line exactly as written, without its terminator
-  int line = 0;     // 1-based source line
+  // The line exactly as written, without its terminator. It views the
+  // program's text (Program::text), which every copy of the Program shares.
+  std::string_view raw;
+  int line = 0;  // 1-based source line
   LineEnding ending = LineEnding::kLf;
   Kind kind = Kind::kCode;
-  bool block_delete = false;           // the line starts with `/`
-  std::vector<Word> words;             // in order of appearance
-  std::vector<std::string> comments;   // text inside `( )`, or after `;`
-  std::string o_keyword;               // `sub`, `call`, ... after an O word (lower case)
+  bool block_delete = false;          // the line starts with `/`
+  std::uint32_t first_word = 0;       // index of its first word in Program::words
+  std::uint32_t num_words = 0;        // words in order of appearance
+  std::vector<std::string> comments;  // text inside `( )`, or after `;`
+  std::string o_keyword;              // `sub`, `call`, ... after an O word (lower case)
 
   // The number of `word` exactly as printed, e.g. "-2.50".
   std::string_view NumberText(const Word& word) const {
-    return std::string_view(raw).substr(word.number_begin, word.number_length);
+    return raw.substr(word.number_begin, word.number_length);
   }
   bool HasComment() const { return !comments.empty(); }
 };
@@ -93,7 +113,11 @@ struct Move {
 
 struct Program {
   std::string source_name;   // file name, for messages
+  // The whole source text; Block::raw views into it (shared, immutable, so
+  // that copies of a Program stay valid).
+  std::shared_ptr<const std::string> text;
   std::vector<Block> blocks;
+  std::vector<Word> words;  // the words of all blocks, block after block
   // The line ending used by most lines; new lines written into the program
   // (replacement G1 runs) use it.
   LineEnding dominant_line_ending = LineEnding::kLf;
@@ -105,6 +129,10 @@ struct Program {
   // unknown position, axes left unknown. "file:line:column: what".
   std::vector<std::string> notes;
   ToolPath toolpath;
+
+  WordRange WordsOf(const Block& block) const {
+    return WordRange(words.data() + block.first_word, block.num_words);
+  }
 };
 
 }  // namespace tpfit

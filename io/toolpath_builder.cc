@@ -9,7 +9,7 @@ bool IsRefittableG1(const Program& program, std::size_t block_index, const Move*
       !block.o_keyword.empty()) {
     return false;
   }
-  for (const Word& word : block.words) {
+  for (const Word& word : program.WordsOf(block)) {
     switch (word.letter) {
       case 'N':
       case 'X':

@@ -25,50 +25,54 @@ TEST(GcodeParser, SplitsWordsWrittenWithoutSpaces) {
   const Program p = Parse("G1X1.5Y-2\n");
   ASSERT_EQ(p.blocks.size(), 1u);
   const Block& b = p.blocks[0];
-  ASSERT_EQ(b.words.size(), 3u);
-  EXPECT_EQ(b.words[0].letter, 'G');
-  EXPECT_EQ(b.words[0].value, 1.0);
-  EXPECT_EQ(b.words[1].letter, 'X');
-  EXPECT_EQ(b.words[1].value, 1.5);
-  EXPECT_EQ(b.words[1].column, 3u);
-  EXPECT_EQ(b.words[2].letter, 'Y');
-  EXPECT_EQ(b.words[2].value, -2.0);
-  EXPECT_EQ(b.words[2].column, 7u);
-  EXPECT_EQ(b.NumberText(b.words[2]), "-2");
+  const WordRange words = p.WordsOf(b);
+  ASSERT_EQ(words.size(), 3u);
+  EXPECT_EQ(words[0].letter, 'G');
+  EXPECT_EQ(words[0].value, 1.0);
+  EXPECT_EQ(words[1].letter, 'X');
+  EXPECT_EQ(words[1].value, 1.5);
+  EXPECT_EQ(words[1].column, 3u);
+  EXPECT_EQ(words[2].letter, 'Y');
+  EXPECT_EQ(words[2].value, -2.0);
+  EXPECT_EQ(words[2].column, 7u);
+  EXPECT_EQ(b.NumberText(words[2]), "-2");
 }
 
 TEST(GcodeParser, AcceptsLowerCaseAndSpacesBetweenLetterAndNumber) {
   const Program p = Parse("g01 x 1.25 y+.5\n");
   const Block& b = p.blocks[0];
-  ASSERT_EQ(b.words.size(), 3u);
-  EXPECT_EQ(b.words[1].letter, 'X');
-  EXPECT_EQ(b.words[1].value, 1.25);
-  EXPECT_EQ(b.words[2].value, 0.5);
-  EXPECT_EQ(b.NumberText(b.words[0]), "01");
-  EXPECT_EQ(b.NumberText(b.words[2]), "+.5");
+  const WordRange words = p.WordsOf(b);
+  ASSERT_EQ(words.size(), 3u);
+  EXPECT_EQ(words[1].letter, 'X');
+  EXPECT_EQ(words[1].value, 1.25);
+  EXPECT_EQ(words[2].value, 0.5);
+  EXPECT_EQ(b.NumberText(words[0]), "01");
+  EXPECT_EQ(b.NumberText(words[2]), "+.5");
 }
 
 TEST(GcodeParser, KeepsEachNumbersPrintedText) {
   const Program p = Parse("X1.50000 Y-0.0 Z10.\n");
   const Block& b = p.blocks[0];
-  EXPECT_EQ(b.NumberText(b.words[0]), "1.50000");
-  EXPECT_EQ(b.NumberText(b.words[1]), "-0.0");
-  EXPECT_EQ(b.NumberText(b.words[2]), "10.");
-  EXPECT_EQ(b.words[2].value, 10.0);
+  const WordRange words = p.WordsOf(b);
+  EXPECT_EQ(b.NumberText(words[0]), "1.50000");
+  EXPECT_EQ(b.NumberText(words[1]), "-0.0");
+  EXPECT_EQ(b.NumberText(words[2]), "10.");
+  EXPECT_EQ(words[2].value, 10.0);
 }
 
 TEST(GcodeParser, KeepsRawTextAndBothCommentKinds) {
   const std::string line = "N20 G0 X0  (rapid to start) Y1 ; tail note";
   const Program p = Parse(line + "\n");
   const Block& b = p.blocks[0];
+  const WordRange words = p.WordsOf(b);
   EXPECT_EQ(b.raw, line);
   ASSERT_EQ(b.comments.size(), 2u);
   EXPECT_EQ(b.comments[0], "rapid to start");
   EXPECT_EQ(b.comments[1], " tail note");
-  ASSERT_EQ(b.words.size(), 4u);
-  EXPECT_EQ(b.words[0].letter, 'N');
-  EXPECT_EQ(b.words[0].value, 20.0);
-  EXPECT_EQ(b.words[3].letter, 'Y');
+  ASSERT_EQ(words.size(), 4u);
+  EXPECT_EQ(words[0].letter, 'N');
+  EXPECT_EQ(words[0].value, 20.0);
+  EXPECT_EQ(words[3].letter, 'Y');
 }
 
 TEST(GcodeParser, RecognisesPercentControllerAndBlockDeleteLines) {
@@ -76,11 +80,11 @@ TEST(GcodeParser, RecognisesPercentControllerAndBlockDeleteLines) {
   ASSERT_EQ(p.blocks.size(), 5u);
   EXPECT_EQ(p.blocks[0].kind, Block::Kind::kPercent);
   EXPECT_EQ(p.blocks[1].kind, Block::Kind::kController);
-  EXPECT_TRUE(p.blocks[1].words.empty());
+  EXPECT_TRUE(p.WordsOf(p.blocks[1]).empty());
   EXPECT_TRUE(p.blocks[2].block_delete);
-  EXPECT_EQ(p.blocks[2].words.size(), 2u);
+  EXPECT_EQ(p.WordsOf(p.blocks[2]).size(), 2u);
   EXPECT_EQ(p.blocks[3].kind, Block::Kind::kPercent);
-  EXPECT_EQ(p.blocks[4].words[0].letter, 'O');
+  EXPECT_EQ(p.WordsOf(p.blocks[4])[0].letter, 'O');
   EXPECT_EQ(p.blocks[4].o_keyword, "sub");
 }
 

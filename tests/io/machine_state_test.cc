@@ -25,7 +25,7 @@ Trace Execute(const std::string& text) {
   if (!run.status.ok()) return run;
   MachineState state("m.ngc");
   for (std::size_t i = 0; i < program.blocks.size() && run.status.ok(); ++i) {
-    run.status = state.Execute(program.blocks[i], i, &run.moves, &run.notes);
+    run.status = state.Execute(program, i, &run.moves, &run.notes);
   }
   return run;
 }
@@ -129,6 +129,12 @@ TEST(MachineState, RejectsUnknownGCodeAndRepeatedWords) {
   EXPECT_EQ(ErrorOf("G1 X6 G0 Y7\n"),
             "m.ngc:1:7: two G codes of the same modal group in one block ('G0')");
   EXPECT_EQ(ErrorOf("G1 X1 X2\n"), "m.ngc:1:7: repeated 'X' word");
+}
+
+TEST(MachineState, G80BesideAnotherMotionCodeIsAccepted) {
+  const Trace r = ExecuteOk("G00 G17 G21 G80 G90\nX1 Y2 Z3\n");
+  ASSERT_EQ(r.moves.size(), 1u);
+  EXPECT_EQ(r.moves[0].kind, Move::Kind::kRapid);
 }
 
 TEST(MachineState, RejectsAxisWordsWithoutMotionMode) {

@@ -40,7 +40,7 @@ void CompareOne(const Program& program, const Move& move, const CanonMove& c,
                 std::vector<std::string>* problems) {
   const Block& block = program.blocks[move.block_index];
   const std::string where = program.source_name + ":" + std::to_string(block.line) + " '" +
-                            block.raw + "': ";
+                            std::string(block.raw) + "': ";
   if (move.kind != ExpectedKind(c)) {
     problems->push_back(where + "kind differs from rs274");
     return;
