@@ -46,10 +46,13 @@ enum class LinearSolverChoice {
 
 struct ControlPointFitOptions {
   // Energy weights (dimensionless factors of integrals over u in [0, 1],
-  // against the mean squared data deviation in mm^2). A small bend weight
-  // keeps spans without data well-posed.
+  // against the mean squared data deviation in mm^2). On u in [0, 1] the
+  // bend integral of a path of length L and curvature kappa is about
+  // L^4 kappa^2, so a weight w biases the fit by roughly w L^4 kappa^2
+  // against tolerance^2: keep weights tiny for tolerance fitting. The default
+  // bend weight only keeps spans without data well-posed.
   double stretch_weight = 0.0;  // * integral |C'|^2 du
-  double bend_weight = 1e-9;    // * integral |C''|^2 du
+  double bend_weight = 1e-12;   // * integral |C''|^2 du
   double torsion_weight = 0.0;  // * integral |C'''|^2 du (jerk/torsion proxy)
 
   FootPointMode foot_point_mode = FootPointMode::kAlternating;

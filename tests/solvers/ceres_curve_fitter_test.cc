@@ -1,0 +1,136 @@
+#include "solvers/ceres_curve_fitter.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/point_curve_distance.h"
+#include "geometry/test_curves.h"
+
+namespace tpfit {
+namespace {
+
+constexpr double kTightToleranceMm = 1e-3;
+constexpr double kRoundOffMm = 1e-12;
+constexpr double kTangentAngleTolerance = 1e-9;  // rad
+
+// The independent check: exact point-to-curve distance (geometry/).
+double MaxIndependentDistance(const BSplineCurve& curve, const std::vector<Eigen::Vector3d>& p) {
+  const auto d = DistancesToCurve(curve, p);
+  return *std::max_element(d.begin(), d.end());
+}
+
+FitRequest RequestFor(std::vector<Eigen::Vector3d> points, double tolerance_mm) {
+  FitRequest r;
+  r.points = std::move(points);
+  r.tolerance_mm = tolerance_mm;
+  return r;
+}
+
+TEST(CeresCurveFitter, IsNamedCeres) {
+  EXPECT_EQ(CeresCurveFitter(CeresCurveFitterOptions()).Name(), "ceres");
+}
+
+TEST(CeresCurveFitter, FitsCircleArcAndHelixWithinTheToleranceByIndependentDistance) {
+  const std::vector<AnalyticSamples> inputs = {CircleArc(5.0, 3.0, 200),
+                                               Helix(3.0, 0.5, 9.0, 300)};
+  for (KnotStrategy strategy :
+       {KnotStrategy::kAdaptive, KnotStrategy::kUniform, KnotStrategy::kAveraging}) {
+    CeresCurveFitterOptions options;
+    options.knot_strategy = strategy;
+    const CeresCurveFitter fitter(options);
+    for (const AnalyticSamples& s : inputs) {
+      const FitResult r = fitter.Fit(RequestFor(s.points, kTightToleranceMm));
+      ASSERT_TRUE(r.usable) << s.generator << ": " << r.message;
+      const double independent = MaxIndependentDistance(r.curve, s.points);
+      EXPECT_LE(independent, kTightToleranceMm) << s.generator;
+      // The fitter's own figure is an upper bound of the true distance.
+      EXPECT_GE(r.reported_max_error_mm, independent - kRoundOffMm) << s.generator;
+      EXPECT_EQ(r.curve.Evaluate(0.0), s.points.front());
+      EXPECT_EQ(r.curve.Evaluate(1.0), s.points.back());
+    }
+  }
+}
+
+TEST(CeresCurveFitter, AdaptiveRefinementReachesToleranceOnNoisyPath) {
+  const auto noisy = AddGaussianNoise(Helix(6.0, 1.0, 6.0, 400).points, 0.002, 42);
+  for (KnotInsertion insertion : {KnotInsertion::kSpanMidpoint, KnotInsertion::kWorstPoint}) {
+    CeresCurveFitterOptions options;
+    options.insertion = insertion;
+    const FitResult r = CeresCurveFitter(options).Fit(RequestFor(noisy, 0.01));
+    ASSERT_TRUE(r.usable) << r.message;
+    EXPECT_LE(MaxIndependentDistance(r.curve, noisy), 0.01);
+    EXPECT_GT(r.iterations, 1);  // it did have to refine
+  }
+}
+
+TEST(CeresCurveFitter, ReportsUnreachableToleranceAsUnusable) {
+  std::vector<Eigen::Vector3d> zigzag;
+  for (int i = 0; i < 40; ++i) zigzag.emplace_back(i, (i % 2) ? 1.0 : -1.0, 0.0);
+  CeresCurveFitterOptions options;
+  options.max_control_points = 6;
+  const FitResult r = CeresCurveFitter(options).Fit(RequestFor(zigzag, 1e-6));
+  EXPECT_FALSE(r.usable);
+  EXPECT_NE(r.message.find("max_control_points cap hit"), std::string::npos) << r.message;
+  EXPECT_GT(r.reported_max_error_mm, 1e-6);
+
+  options.max_control_points = 200;
+  options.max_rounds = 2;
+  const FitResult rounds = CeresCurveFitter(options).Fit(RequestFor(zigzag, 1e-6));
+  EXPECT_FALSE(rounds.usable);
+  EXPECT_NE(rounds.message.find("max_rounds cap hit"), std::string::npos) << rounds.message;
+}
+
+TEST(CeresCurveFitter, HonoursRequestedEndTangents) {
+  FitRequest request = RequestFor(CircleArc(5.0, 1.5, 60).points, kTightToleranceMm);
+  const Eigen::Vector3d t0 = Eigen::Vector3d(0.0, 1.0, 0.0);  // the arc's own start tangent
+  const Eigen::Vector3d t1 = Eigen::Vector3d(-std::sin(1.5), std::cos(1.5), 0.0);
+  request.start_tangent = t0;
+  request.end_tangent = t1;
+  const FitResult r = CeresCurveFitter(CeresCurveFitterOptions()).Fit(request);
+  ASSERT_TRUE(r.usable) << r.message;
+  Eigen::Vector3d d0[2];
+  Eigen::Vector3d d1[2];
+  r.curve.EvaluateDerivatives(0.0, 1, d0);
+  r.curve.EvaluateDerivatives(1.0, 1, d1);
+  EXPECT_LT(std::atan2(d0[1].cross(t0).norm(), d0[1].dot(t0)), kTangentAngleTolerance);
+  EXPECT_LT(std::atan2(d1[1].cross(t1).norm(), d1[1].dot(t1)), kTangentAngleTolerance);
+  EXPECT_LE(MaxIndependentDistance(r.curve, request.points), kTightToleranceMm);
+}
+
+TEST(CeresCurveFitter, FreeEndsAreNotPinnedButStayWithinTolerance) {
+  const auto noisy = AddGaussianNoise(CircleArc(5.0, 2.0, 80).points, 0.003, 5);
+  FitRequest request = RequestFor(noisy, 0.01);
+  request.fix_start_point = false;
+  request.fix_end_point = false;
+  const FitResult r = CeresCurveFitter(CeresCurveFitterOptions()).Fit(request);
+  ASSERT_TRUE(r.usable) << r.message;
+  EXPECT_NE(r.curve.Evaluate(0.0), noisy.front());
+  EXPECT_LE(MaxIndependentDistance(r.curve, noisy), 0.01);
+}
+
+TEST(CeresCurveFitter, TwoPointsGiveTheSegmentAndCoincidentPointsFail) {
+  const Eigen::Vector3d a(1, 2, 3);
+  const Eigen::Vector3d b(4, 6, 3);
+  const FitResult r = CeresCurveFitter(CeresCurveFitterOptions()).Fit(RequestFor({a, b}, 1e-3));
+  ASSERT_TRUE(r.usable) << r.message;
+  const Eigen::Vector3d mid = r.curve.Evaluate(0.5);
+  EXPECT_LT((mid - a).cross(b - a).norm() / (b - a).norm(), 1e-9);  // on the line
+  const FitResult bad =
+      CeresCurveFitter(CeresCurveFitterOptions()).Fit(RequestFor({a, a, a}, 1e-3));
+  EXPECT_FALSE(bad.usable);
+  EXPECT_FALSE(bad.message.empty());
+}
+
+TEST(CeresCurveFitter, InvalidOptionsAreReportedNotFitted) {
+  CeresCurveFitterOptions options;
+  options.growth_factor = 1.0;
+  const FitResult r = CeresCurveFitter(options).Fit(RequestFor(CircleArc(5, 1, 10).points, 0.01));
+  EXPECT_FALSE(r.usable);
+  EXPECT_NE(r.message.find("growth_factor"), std::string::npos) << r.message;
+}
+
+}  // namespace
+}  // namespace tpfit

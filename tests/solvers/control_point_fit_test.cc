@@ -1,0 +1,216 @@
+#include "solvers/control_point_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+#include "geometry/point_curve_distance.h"
+#include "geometry/test_bspline_curves.h"
+#include "geometry/test_curves.h"
+#include "solvers/foot_point_parameters.h"
+#include "solvers/knot_vector.h"
+
+namespace tpfit {
+namespace {
+
+constexpr double kRecoveryTolerance = 1e-9;   // mm, exact-recovery fits
+constexpr double kTangentAngleTolerance = 1e-9;  // rad
+constexpr double kSolverAgreement = 1e-8;     // mm, same problem, different linear solver
+
+ControlPointFitInput InputFor(const std::vector<Eigen::Vector3d>& points,
+                              const std::vector<double>& knots) {
+  ControlPointFitInput in;
+  in.points = points;
+  EXPECT_TRUE(TryChordLengthParameters(points, &in.parameters));
+  in.knots = knots;
+  return in;
+}
+
+// integral |C''|^2 du over the curve, by 3-point Gauss-Legendre per span
+// computed here from BSplineCurve (not from the residuals under test).
+double BendIntegral(const BSplineCurve& c) {
+  static const double kNodes[3] = {0.5 - std::sqrt(0.15), 0.5, 0.5 + std::sqrt(0.15)};
+  static const double kWeights[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
+  const auto breaks = c.Breakpoints();
+  double sum = 0.0;
+  for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
+    const double h = breaks[s + 1] - breaks[s];
+    for (int g = 0; g < 3; ++g) {
+      Eigen::Vector3d d[3];
+      c.EvaluateDerivatives(breaks[s] + h * kNodes[g], 2, d);
+      sum += kWeights[g] * h * d[2].squaredNorm();
+    }
+  }
+  return sum;
+}
+
+double Angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+TEST(FitControlPoints, RecoversAKnownCubicFromDenseSamplesWithItsKnots) {
+  const BSplineCurve truth = WavyTestCurve();
+  ControlPointFitInput in;
+  for (int i = 0; i <= 400; ++i) {
+    const double u = i / 400.0;
+    in.parameters.push_back(u);
+    in.points.push_back(truth.Evaluate(u));
+  }
+  in.knots = truth.knots;
+  ControlPointFitOptions options;
+  options.bend_weight = 0.0;
+  options.foot_point_rounds = 0;  // the true parameters are given
+  const ControlPointFitOutput out = FitControlPoints(options, in);
+  ASSERT_TRUE(out.usable) << out.message;
+  ASSERT_EQ(out.curve.NumControlPoints(), truth.NumControlPoints());
+  for (int j = 0; j < truth.NumControlPoints(); ++j) {
+    EXPECT_NEAR((out.curve.control_points[j] - truth.control_points[j]).norm(), 0.0,
+                kRecoveryTolerance)
+        << j;
+  }
+  EXPECT_LT(out.max_residual_mm, kRecoveryTolerance);
+}
+
+TEST(FitControlPoints, DoubleInteriorKnotsGiveMultiplicityTwoAndFitTheArc) {
+  const AnalyticSamples arc = CircleArc(10.0, 1.5, 60);
+  ControlPointFitInput in = InputFor(arc.points, UniformCubicKnots(6));
+  in.double_interior_knots = true;
+  const ControlPointFitOutput out = FitControlPoints(ControlPointFitOptions(), in);
+  ASSERT_TRUE(out.usable) << out.message;
+  EXPECT_EQ(out.curve.knots, DoubleInteriorKnots(UniformCubicKnots(6)));
+  EXPECT_EQ(out.curve.NumControlPoints(), 8);  // 6 + one more per interior knot
+  const auto d = DistancesToCurve(out.curve, arc.points);
+  EXPECT_LT(*std::max_element(d.begin(), d.end()), 1e-3);
+}
+
+TEST(FitControlPoints, ImposedEndTangentsHoldAndEndPointsAreInterpolated) {
+  const AnalyticSamples arc = CircleArc(5.0, 2.0, 40);
+  ControlPointFitInput in = InputFor(arc.points, UniformCubicKnots(8));
+  // The arc's own end tangents turned by about 0.1 rad, so the constraint has
+  // work to do.
+  const Eigen::Vector3d t0 = Eigen::Vector3d(0.1, 1.0, 0.05).normalized();
+  const Eigen::Vector3d t1 = Eigen::Vector3d(-std::sin(2.0) + 0.05, std::cos(2.0) + 0.1, -0.05).normalized();
+  in.start_tangent = t0;
+  in.end_tangent = t1;
+  for (FootPointMode mode : {FootPointMode::kAlternating, FootPointMode::kFreeParameters}) {
+    ControlPointFitOptions options;
+    options.foot_point_mode = mode;
+    const ControlPointFitOutput out = FitControlPoints(options, in);
+    ASSERT_TRUE(out.usable) << out.message;
+    Eigen::Vector3d d0[2];
+    Eigen::Vector3d d1[2];
+    out.curve.EvaluateDerivatives(0.0, 1, d0);
+    out.curve.EvaluateDerivatives(1.0, 1, d1);
+    EXPECT_LT(Angle(d0[1], t0), kTangentAngleTolerance);
+    EXPECT_LT(Angle(d1[1], t1), kTangentAngleTolerance);
+    EXPECT_EQ(d0[0], arc.points.front());
+    EXPECT_EQ(d1[0], arc.points.back());
+  }
+}
+
+TEST(FitControlPoints, TangentWithoutFixedEndPointIsRejected) {
+  const AnalyticSamples arc = CircleArc(5.0, 1.0, 20);
+  ControlPointFitInput in = InputFor(arc.points, UniformCubicKnots(5));
+  in.fix_start_point = false;
+  in.start_tangent = Eigen::Vector3d::UnitY();
+  const ControlPointFitOutput out = FitControlPoints(ControlPointFitOptions(), in);
+  EXPECT_FALSE(out.usable);
+  EXPECT_NE(out.message.find("start tangent"), std::string::npos) << out.message;
+}
+
+TEST(FitControlPoints, RaisingBendWeightLowersTheBendIntegral) {
+  const auto noisy = AddGaussianNoise(CircleArc(8.0, 2.5, 80).points, 0.01, 7);
+  const ControlPointFitInput in = InputFor(noisy, UniformCubicKnots(14));
+  double previous = std::numeric_limits<double>::infinity();
+  for (double w : {1e-9, 1e-6, 1e-4, 1e-2}) {
+    ControlPointFitOptions options;
+    options.bend_weight = w;
+    const ControlPointFitOutput out = FitControlPoints(options, in);
+    ASSERT_TRUE(out.usable) << out.message;
+    const double bend = BendIntegral(out.curve);
+    EXPECT_LT(bend, previous) << "bend_weight " << w;
+    previous = bend;
+  }
+}
+
+TEST(FitControlPoints, FreeParametersAndAlternatingGiveComparableDeviation) {
+  const auto noisy = AddGaussianNoise(Helix(4.0, 0.8, 4.0, 120).points, 0.003, 11);
+  const ControlPointFitInput in = InputFor(noisy, UniformCubicKnots(10));
+  ControlPointFitOptions alternating;
+  alternating.foot_point_rounds = 5;
+  ControlPointFitOptions free = alternating;
+  free.foot_point_mode = FootPointMode::kFreeParameters;
+  free.foot_point_rounds = 2;
+  const ControlPointFitOutput a = FitControlPoints(alternating, in);
+  const ControlPointFitOutput f = FitControlPoints(free, in);
+  ASSERT_TRUE(a.usable) << a.message;
+  ASSERT_TRUE(f.usable) << f.message;
+  const auto da = DistancesToCurve(a.curve, noisy);
+  const auto df = DistancesToCurve(f.curve, noisy);
+  const double max_a = *std::max_element(da.begin(), da.end());
+  const double max_f = *std::max_element(df.begin(), df.end());
+  EXPECT_LT(max_f, 1.5 * max_a);
+  EXPECT_LT(max_a, 1.5 * max_f);
+  // Free parameters minimise the true squared distances, so their sum is not
+  // larger than after alternating (up to the alternating scheme's residual
+  // parameter error).
+  double sum_a = 0.0;
+  double sum_f = 0.0;
+  for (std::size_t i = 0; i < noisy.size(); ++i) {
+    sum_a += da[i] * da[i];
+    sum_f += df[i] * df[i];
+  }
+  EXPECT_LE(sum_f, sum_a * (1.0 + 1e-3));
+  // At a free-parameter optimum every interior residual is normal to the curve.
+  for (std::size_t i = 1; i + 1 < noisy.size(); ++i) {
+    Eigen::Vector3d d[2];
+    f.curve.EvaluateDerivatives(f.parameters[i], 1, d);
+    EXPECT_LT(std::abs((d[0] - noisy[i]).dot(d[1].normalized())), 1e-6) << i;
+  }
+}
+
+TEST(FitControlPoints, LinearSolversAgreeOnTheSameProblem) {
+  const auto noisy = AddGaussianNoise(CircleArc(6.0, 2.0, 30).points, 0.002, 3);
+  const ControlPointFitInput in = InputFor(noisy, UniformCubicKnots(8));
+  ControlPointFitOptions options;
+  options.linear_solver = LinearSolverChoice::kDenseQr;
+  const ControlPointFitOutput reference = FitControlPoints(options, in);
+  ASSERT_TRUE(reference.usable);
+  for (LinearSolverChoice choice :
+       {LinearSolverChoice::kDenseNormalCholesky, LinearSolverChoice::kSparseNormalCholesky}) {
+    options.linear_solver = choice;
+    const ControlPointFitOutput out = FitControlPoints(options, in);
+    ASSERT_TRUE(out.usable) << out.message;
+    for (int j = 0; j < reference.curve.NumControlPoints(); ++j) {
+      EXPECT_NEAR((out.curve.control_points[j] - reference.curve.control_points[j]).norm(), 0.0,
+                  kSolverAgreement);
+    }
+  }
+}
+
+TEST(ResolveLinearSolver, AutoUsesDenseQrForSmallFixedAndSparseOtherwise) {
+  ControlPointFitOptions options;
+  EXPECT_EQ(ResolveLinearSolver(options, 10, false), ceres::DENSE_QR);
+  if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
+    EXPECT_EQ(ResolveLinearSolver(options, 61, false), ceres::SPARSE_NORMAL_CHOLESKY);
+    EXPECT_EQ(ResolveLinearSolver(options, 10, true), ceres::SPARSE_NORMAL_CHOLESKY);
+  }
+  options.linear_solver = LinearSolverChoice::kDenseNormalCholesky;
+  EXPECT_EQ(ResolveLinearSolver(options, 100, true), ceres::DENSE_NORMAL_CHOLESKY);
+}
+
+TEST(ControlPointFitOptions, DefaultsAreValidAndNegativeWeightsAreNamed) {
+  ControlPointFitOptions options;
+  std::string why;
+  EXPECT_TRUE(options.IsValid(&why)) << why;
+  options.bend_weight = -1.0;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("bend_weight"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tpfit
