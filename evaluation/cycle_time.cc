@@ -2,6 +2,7 @@
 
 #include <glog/logging.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -159,8 +160,12 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
         }
         continue;
       }
-      station.push_back(limit);
       const double length = st.s_mm[i] - st.s_mm[i - 1];
+      if (!(length > 0.0)) {  // a degenerate span: merge into the previous station
+        station.back() = std::min(station.back(), limit);
+        continue;
+      }
+      station.push_back(limit);
       lengths.push_back(length);
       caps.push_back(std::min(speed, st.span_length_mm[st.span[i - 1]] * limits.block_rate_per_s));
       if (i + 1 == st.u.size()) previous_end_tangent = d[1].normalized();

@@ -6,6 +6,7 @@
 // treat input and output paths alike.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <limits>
 #include <vector>

@@ -23,8 +23,9 @@ struct EvaluationOptions {
   // Half-width h of that neighbourhood in points (paper: i-4..i+4).
   int c2_half_window_points = 4;
   // |F| (1/mm^2) below which a point is never a C2 candidate, whatever the
-  // mean: keeps round-off on exact circles and lines from firing the rule.
-  double c2_min_dkds_per_mm2 = 1e-6;
+  // mean: keeps round-off on exact circles and lines, and the tiny curvature
+  // ripple of good splines, from firing the purely relative rule.
+  double c2_min_dkds_per_mm2 = 1e-4;
 
   // A point whose curvature is below this (1/mm) has no defined normal or
   // binormal: it never starts or ends a mathematical inflexion by itself.
@@ -49,9 +50,10 @@ struct EvaluationOptions {
   // equal parameter steps.
   int spline_samples_per_span = 16;
   double spline_max_spacing_mm = 0.1;
-  // A curvature-vector jump at a knot above this (1/mm) counts as a C2 break
-  // of the spline (second derivative compared from both sides).
-  double knot_curvature_jump_per_mm = 1e-6;
+  // A curvature-vector jump at a knot or join above this (1/mm) counts as a
+  // C2 break of the spline (curvature vector compared from both sides).
+  // 1e-4/mm: the jump from straight to a 10 m radius.
+  double knot_curvature_jump_per_mm = 1e-4;
 
   bool IsValid(std::string* why) const;
 };

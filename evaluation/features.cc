@@ -97,8 +97,11 @@ std::vector<Inflexion> FindInflexions(const DifferentialSamples& samples,
       inf.after = j;
       const double s_mid = 0.5 * (samples.s_mm[last] + samples.s_mm[j]);
       inf.index = last;
-      for (std::size_t m = last; m <= j; ++m) {
-        if (std::abs(samples.s_mm[m] - s_mid) < std::abs(samples.s_mm[inf.index] - s_mid)) {
+      // Ties (within round-off) go to the earlier station, so that rigid
+      // motions cannot move the report.
+      const double tie_mm = 1e-9 * (samples.s_mm[j] - samples.s_mm[last]);
+      for (std::size_t m = last + 1; m <= j; ++m) {
+        if (std::abs(samples.s_mm[m] - s_mid) < std::abs(samples.s_mm[inf.index] - s_mid) - tie_mm) {
           inf.index = m;
         }
       }

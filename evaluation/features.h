@@ -40,7 +40,9 @@ std::vector<std::size_t> FindC2Discontinuities(const std::vector<double>& dkds_p
 // consecutive stations a < b that have a binormal (k > min_curvature_per_mm);
 // stations without one in between are skipped. For a plane curve this is the
 // sign change of the signed curvature. The inflexion is reported at the
-// station of a..b whose arc length is closest to (s_a + s_b) / 2.
+// station of a..b whose arc length is closest to (s_a + s_b) / 2 (ties: the
+// earlier); two inflexions may share a reported station, so counts are taken
+// from the list, not from the flags.
 struct Inflexion {
   std::size_t index = 0;    // reported station
   std::size_t before = 0;   // a

@@ -30,6 +30,16 @@ struct Box {
   }
 };
 
+// Index of the station whose arc length is closest to s_mm.
+std::size_t NearestStation(const std::vector<double>& s, double s_mm) {
+  CHECK(!s.empty());
+  const auto it = std::lower_bound(s.begin(), s.end(), s_mm);
+  std::size_t i = static_cast<std::size_t>(it - s.begin());
+  if (i == s.size()) return s.size() - 1;
+  if (i > 0 && s_mm - s[i - 1] < s[i] - s_mm) --i;
+  return i;
+}
+
 }  // namespace
 
 void ClassifyRun(const EvaluationOptions& options, const InflexionThresholds& thresholds,
@@ -55,11 +65,25 @@ void ClassifyRun(const EvaluationOptions& options, const InflexionThresholds& th
   run->metrics = ComputeDifferentialMetrics(s, options);
   run->metrics.cycle_time_s = cycle_time_s;
   CountFeatures(run->flags, &run->metrics);
+  run->metrics.num_inflexions_math = run->inflexions.size();
+  run->metrics.num_inflexions_engineering = static_cast<std::size_t>(
+      std::count_if(run->inflexions.begin(), run->inflexions.end(),
+                    [](const Inflexion& inf) { return inf.engineering; }));
   for (const KnotJump& j : run->knot_jumps) {
     run->metrics.max_knot_curvature_jump_per_mm =
         std::max(run->metrics.max_knot_curvature_jump_per_mm, j.curvature_vector_jump_per_mm);
     if (j.curvature_vector_jump_per_mm > options.knot_curvature_jump_per_mm) {
       ++run->metrics.num_knot_c2_breaks;
+    }
+  }
+  if (!run->knot_jumps.empty()) {
+    for (const KnotJump& j : run->knot_jumps) {
+      if (j.curvature_vector_jump_per_mm <= options.knot_curvature_jump_per_mm) continue;
+      run->flags[NearestStation(s.s_mm, j.s_mm)] |= kFeatureC2Discontinuity;
+    }
+    run->metrics.num_c2_discontinuities = 0;
+    for (std::uint8_t f : run->flags) {
+      if (f & kFeatureC2Discontinuity) ++run->metrics.num_c2_discontinuities;
     }
   }
 }

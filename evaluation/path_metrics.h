@@ -40,7 +40,8 @@ struct PathMetrics {
 PathMetrics ComputeDifferentialMetrics(const DifferentialSamples& samples,
                                        const EvaluationOptions& options);
 
-// Counts of the flags (FeatureFlag bits).
+// Counts of the flags (FeatureFlag bits). Inflexion counts are then
+// replaced by the caller from the inflexion list (see features.h).
 void CountFeatures(const std::vector<std::uint8_t>& flags, PathMetrics* metrics);
 
 // Combines per-run metrics: sums, maxima, length-weighted mean curvature.

@@ -13,9 +13,51 @@ using Eigen::Vector3d;
 
 // Derivatives 0..2 of `curve` at u evaluated on the polynomial of `span`
 // (so that a knot can be approached from either side).
-void SpanDerivatives(const BSplineCurve& curve, int span, double u, Vector3d* d) {
+void SpanDerivatives(const BSplineCurve& curve, int span, double u, int order, Vector3d* d) {
   EvaluateSpanDerivatives(curve.knots.data(), curve.degree, span, u,
-                          &curve.control_points[span - curve.degree], 2, d);
+                          &curve.control_points[span - curve.degree], order, d);
+}
+
+struct StationValues {
+  double k = 0.0, dkds = 0.0, tau = kUndefined, jerk = 0.0;
+  Vector3d t = Vector3d::Zero(), b = Vector3d::Zero();
+};
+
+// The formulas of the header from d[1..3].
+StationValues FrenetValues(const Vector3d* d, double min_curvature_per_mm) {
+  StationValues out;
+  const double v = d[1].norm();
+  if (v == 0.0) return out;
+  const Vector3d cr = d[1].cross(d[2]);
+  const double cn = cr.norm();
+  out.k = cn / (v * v * v);
+  out.t = d[1] / v;
+  if (out.k > min_curvature_per_mm) {
+    out.dkds = (cr.dot(d[1].cross(d[3])) / (cn * v * v * v) - 3.0 * cn * d[1].dot(d[2]) / std::pow(v, 5)) / v;
+    out.tau = cr.dot(d[3]) / (cn * cn);
+    out.b = cr / cn;
+  } else {
+    out.dkds = d[1].cross(d[3]).norm() / std::pow(v, 4);
+  }
+  const double t2 = std::isfinite(out.tau) ? out.tau * out.tau : 0.0;
+  out.jerk = std::sqrt(out.k * out.k * out.k * out.k + out.dkds * out.dkds + out.k * out.k * t2);
+  return out;
+}
+
+Vector3d MeanDirection(const Vector3d& a, const Vector3d& b) {
+  const Vector3d m = a + b;
+  return m.norm() > 1e-12 ? Vector3d(m.normalized()) : Vector3d::Zero();
+}
+
+StationValues Mean(const StationValues& a, const StationValues& b) {
+  StationValues m;
+  m.k = 0.5 * (a.k + b.k);
+  m.dkds = 0.5 * (a.dkds + b.dkds);
+  m.tau = 0.5 * (a.tau + b.tau);  // NaN when either side has no osculating plane
+  m.jerk = 0.5 * (a.jerk + b.jerk);
+  m.t = MeanDirection(a.t, b.t);
+  m.b = (a.b.isZero() || b.b.isZero()) ? Vector3d::Zero() : MeanDirection(a.b, b.b);
+  return m;
 }
 
 }  // namespace
@@ -29,7 +71,6 @@ Vector3d CurvatureVector(const Vector3d& d1, const Vector3d& d2) {
 DifferentialSamples ComputeSplineDifferentials(const std::vector<BSplineCurve>& curves,
                                                const EvaluationOptions& options) {
   DifferentialSamples out;
-  std::vector<double> s_all;
   double s_offset = 0.0;
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const BSplineCurve& curve = curves[c];
@@ -41,31 +82,26 @@ DifferentialSamples ComputeSplineDifferentials(const std::vector<BSplineCurve>& 
     for (std::size_t i = first; i < st.u.size(); ++i) {
       Vector3d d[4];
       curve.EvaluateDerivatives(st.u[i], 3, d);
-      const double v = d[1].norm();
-      const Vector3d cr = d[1].cross(d[2]);
-      const double cn = cr.norm();
-      const double k = v > 0.0 ? cn / (v * v * v) : 0.0;
-      double dkds = 0.0, tau = kUndefined;
-      Vector3d b = Vector3d::Zero();
-      if (v > 0.0) {
-        if (k > options.min_curvature_per_mm) {
-          dkds = (cr.dot(d[1].cross(d[3])) / (cn * v * v * v) - 3.0 * cn * d[1].dot(d[2]) / std::pow(v, 5)) / v;
-          tau = cr.dot(d[3]) / (cn * cn);
-          b = cr / cn;
-        } else {
-          dkds = d[1].cross(d[3]).norm() / std::pow(v, 4);
-        }
+      StationValues v = FrenetValues(d, options.min_curvature_per_mm);
+      // At an interior knot d3 (and for non-C2 curves d2) is one-sided: the
+      // station gets the mean of both sides, so that reversing the curve
+      // gives the same values.
+      const bool interior_knot = i > 0 && i + 1 < st.u.size() && st.span[i + 1] != st.span[i];
+      if (interior_knot) {
+        Vector3d left[4];
+        SpanDerivatives(curve, FindSpan(curve.knots, curve.degree, 0.5 * (st.u[i - 1] + st.u[i])),
+                        st.u[i], 3, left);
+        v = Mean(v, FrenetValues(left, options.min_curvature_per_mm));
       }
-      const double t2 = std::isfinite(tau) ? tau * tau : 0.0;
       out.points_mm.push_back(d[0]);
       out.source_index.push_back(c);
       out.s_mm.push_back(s_offset + st.s_mm[i]);
-      out.curvature_per_mm.push_back(k);
-      out.dkds_per_mm2.push_back(dkds);
-      out.torsion_per_mm.push_back(tau);
-      out.jerk_per_mm2.push_back(std::sqrt(k * k * k * k + dkds * dkds + k * k * t2));
-      out.tangent.push_back(v > 0.0 ? Vector3d(d[1] / v) : Vector3d::Zero());
-      out.binormal.push_back(b);
+      out.curvature_per_mm.push_back(v.k);
+      out.dkds_per_mm2.push_back(v.dkds);
+      out.torsion_per_mm.push_back(v.tau);
+      out.jerk_per_mm2.push_back(v.jerk);
+      out.tangent.push_back(v.t);
+      out.binormal.push_back(v.b);
     }
     s_offset += st.s_mm.back();
   }
@@ -96,8 +132,8 @@ std::vector<KnotJump> MeasureKnotJumps(const std::vector<BSplineCurve>& curves) 
     for (std::size_t b = 1; b + 1 < breaks.size(); ++b) {
       const double u = breaks[b];
       Vector3d left[3], right[3];
-      SpanDerivatives(curve, FindSpan(curve.knots, curve.degree, breaks[b - 1]), u, left);
-      SpanDerivatives(curve, FindSpan(curve.knots, curve.degree, u), u, right);
+      SpanDerivatives(curve, FindSpan(curve.knots, curve.degree, breaks[b - 1]), u, 2, left);
+      SpanDerivatives(curve, FindSpan(curve.knots, curve.degree, u), u, 2, right);
       KnotJump j;
       j.curve = c;
       j.u = u;

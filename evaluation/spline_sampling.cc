@@ -22,19 +22,29 @@ SplineStations SampleSplineStations(const BSplineCurve& curve, int samples_per_s
   out.span.push_back(0);
   for (std::size_t j = 0; j + 1 < breaks.size(); ++j) {
     const double length = out.span_length_mm[j];
-    const int steps = std::max(samples_per_span, static_cast<int>(std::ceil(length / max_spacing_mm)));
     const double u0 = breaks[j], u1 = breaks[j + 1];
     const double s0 = out.s_mm.back();
-    double previous_u = u0;
-    double previous_s = s0;
+    int steps = std::max(samples_per_span, static_cast<int>(std::ceil(length / max_spacing_mm)));
+    std::vector<double> s_steps;
+    // The speed |C'| varies inside a span: refine until no step is longer
+    // than max_spacing_mm (a few rounds at most; bounded for safety).
+    for (int round = 0; round < 30; ++round) {
+      s_steps.assign(steps + 1, s0);
+      double longest = 0.0;
+      for (int k = 1; k <= steps; ++k) {
+        const double ua = u0 + (u1 - u0) * (k - 1) / steps;
+        const double ub = k == steps ? u1 : u0 + (u1 - u0) * k / steps;
+        const double ds = ArcLength(curve, ua, ub);
+        s_steps[k] = s_steps[k - 1] + ds;
+        longest = std::max(longest, ds);
+      }
+      if (longest <= max_spacing_mm * (1.0 + 1e-12)) break;
+      steps = static_cast<int>(std::ceil(steps * longest / max_spacing_mm)) + 1;
+    }
     for (int k = 1; k <= steps; ++k) {
-      const double u = k == steps ? u1 : u0 + (u1 - u0) * k / steps;
-      const double s = k == steps ? s0 + length : previous_s + ArcLength(curve, previous_u, u);
-      out.u.push_back(u);
-      out.s_mm.push_back(s);
+      out.u.push_back(k == steps ? u1 : u0 + (u1 - u0) * k / steps);
+      out.s_mm.push_back(k == steps ? s0 + length : s_steps[k]);
       out.span.push_back(j);
-      previous_u = u;
-      previous_s = s;
     }
   }
   return out;

@@ -1,7 +1,8 @@
 #pragma once
 // The documented sampling rule of B-spline evaluation: knot span j of arc
-// length L_j gets n_j = max(samples_per_span, ceil(L_j / max_spacing_mm))
-// equal parameter steps; the stations are the span ends and the interior
+// length L_j gets n_j >= max(samples_per_span, ceil(L_j / max_spacing_mm))
+// equal parameter steps, n_j raised until no step is longer than
+// max_spacing_mm of arc; the stations are the span ends and the interior
 // steps, each span's start shared with the previous span's end.
 
 #include <cstddef>

@@ -1,0 +1,98 @@
+#include "evaluation/cycle_time.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "geometry/test_bspline_curves.h"
+#include "geometry/test_curves.h"
+
+namespace tpfit {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kTimeTol = 1e-9;  // s
+
+MachineLimits Unlimited() {
+  MachineLimits l;
+  l.max_acceleration_mm_per_s2 = kInf;
+  l.max_jerk_mm_per_s3 = kInf;
+  l.block_rate_per_s = kInf;
+  return l;
+}
+
+TEST(CycleTime, StraightLineWithInfiniteAccelerationTakesLengthOverFeed) {
+  const AnalyticSamples line = StraightLine({0, 0, 0}, {100, 0, 0}, 11);
+  const std::vector<double> feeds(10, 600.0);  // 10 mm/s
+  EXPECT_NEAR(EstimatePolylineCycleTime(line.points, feeds, Unlimited()), 10.0, kTimeTol);
+  const BSplineCurve spline = BSplineFromControlPoints({{0, 0, 0}, {30, 0, 0}, {60, 0, 0}, {100, 0, 0}});
+  EXPECT_NEAR(EstimateSplineCycleTime({spline}, {600.0}, Unlimited()), 10.0, 1e-6);
+}
+
+TEST(CycleTime, FeedIsCappedByTheMachine) {
+  const AnalyticSamples line = StraightLine({0, 0, 0}, {100, 0, 0}, 2);
+  MachineLimits l = Unlimited();
+  l.max_feed_mm_per_min = 300.0;
+  EXPECT_NEAR(EstimatePolylineCycleTime(line.points, {6000.0}, l), 20.0, kTimeTol);
+}
+
+TEST(CycleTime, AccelerationAddsTimeAndMoreAccelerationLess) {
+  const AnalyticSamples line = StraightLine({0, 0, 0}, {100, 0, 0}, 2);
+  MachineLimits l = Unlimited();
+  l.max_acceleration_mm_per_s2 = 10.0;
+  // Trapezoid: v = 10 mm/s reached after 5 mm; 100 mm take 10 s + v/a = 11 s.
+  EXPECT_NEAR(EstimatePolylineCycleTime(line.points, {600.0}, l), 11.0, kTimeTol);
+  const AnalyticSamples square = Polygon({{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}}, 1.0);
+  const std::vector<double> feeds(square.points.size() - 1, 3000.0);
+  double previous = kInf;
+  for (double a : {100.0, 500.0, 2000.0, 10000.0}) {
+    MachineLimits m;
+    m.max_acceleration_mm_per_s2 = a;
+    const double t = EstimatePolylineCycleTime(square.points, feeds, m);
+    EXPECT_LT(t, previous) << a;
+    previous = t;
+  }
+}
+
+TEST(CycleTime, SquareCornersAreSlowerThanThePerimeterAtFeed) {
+  const AnalyticSamples square = Polygon({{0, 0, 0}, {20, 0, 0}, {20, 20, 0}, {0, 20, 0}}, 2.0);
+  const std::vector<double> feeds(square.points.size() - 1, 3000.0);  // 50 mm/s
+  MachineLimits l;
+  l.max_acceleration_mm_per_s2 = 1000.0;
+  const double t = EstimatePolylineCycleTime(square.points, feeds, l);
+  EXPECT_GT(t, 80.0 / 50.0);
+  // The same square with its corners rounded (radius 2) is faster.
+  const AnalyticSamples rounded = RoundedRectangle(20, 20, 2, 0.5);
+  EXPECT_LT(EstimatePolylineCycleTime(rounded.points, std::vector<double>(rounded.points.size() - 1, 3000.0), l), t);
+}
+
+TEST(CycleTime, BlockRateLimitsShortSegments) {
+  const AnalyticSamples line = StraightLine({0, 0, 0}, {10, 0, 0}, 1001);  // 0.01 mm moves
+  const std::vector<double> feeds(1000, 6000.0);                          // 100 mm/s
+  MachineLimits l = Unlimited();
+  l.block_rate_per_s = 1000.0;  // at most 10 mm/s on 0.01 mm blocks
+  EXPECT_NEAR(EstimatePolylineCycleTime(line.points, feeds, l), 1.0, 1e-6);
+}
+
+TEST(CycleTime, SplineCurvatureLimitsSpeed) {
+  MachineLimits l = Unlimited();
+  l.max_acceleration_mm_per_s2 = 100.0;
+  // Radius 1: v <= sqrt(a R) = 10 mm/s, far below the feed; scan accel is
+  // finite so the ends add time, hence a lower bound.
+  const double t = EstimateSplineCycleTime({BezierCircle(1.0, 32)}, {6000.0}, l);
+  EXPECT_GT(t, 2 * M_PI / 10.0);
+  EXPECT_LT(t, 2 * M_PI / 10.0 + 0.2);
+}
+
+TEST(MachineLimits, InvalidValuesAreRejected) {
+  std::string why;
+  EXPECT_TRUE(MachineLimits().IsValid(&why)) << why;
+  EXPECT_TRUE(Unlimited().IsValid(&why)) << why;
+  MachineLimits l;
+  l.max_acceleration_mm_per_s2 = 0.0;
+  EXPECT_FALSE(l.IsValid(&why));
+}
+
+}  // namespace
+}  // namespace tpfit
