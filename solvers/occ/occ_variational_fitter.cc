@@ -83,6 +83,7 @@ FitResult OccVariationalFitter::Fit(const FitRequest& request) const {
                            o.with_min_max ? Standard_True : Standard_False,
                            o.with_cutting ? Standard_True : Standard_False, req.tolerance_mm,
                            o.num_iterations);
+    var.SetWithMinMax(o.with_min_max ? Standard_True : Standard_False);
     var.SetCriteriumWeight(o.length_weight, o.curvature_weight, o.torsion_weight);
     if (!var.IsCreated()) {
       *failure = "AppDef_Variational not created (inconsistent input or options)";

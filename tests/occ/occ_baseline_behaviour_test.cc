@@ -83,6 +83,24 @@ TEST(OccVariationalFitter, UnreachableToleranceIsNotedWithTheCurveKept) {
             kFarAboveToleranceFactor * kBelowNoiseTolMm);
 }
 
+TEST(OccVariationalFitter, WithoutMinMaxTheToleranceIsOnlyAWeight) {
+  // Measured: with_min_max = false returns one span ~2.4 mm off (240x the
+  // tolerance) on this curve and OCC calls it done; with it, within tolerance.
+  FitRequest request;
+  request.points = occ_test::SampleWavyCurve(100);
+  request.tolerance_mm = kToleranceMm;
+  const FitResult with = OccVariationalFitter().Fit(request);
+  ASSERT_TRUE(with.usable) << with.message;
+  EXPECT_LE(occ_test::IndependentMaxDistanceMm(with.curve, request.points), kToleranceMm);
+  OccVariationalOptions options;
+  options.with_min_max = false;
+  const FitResult without = OccVariationalFitter(options).Fit(request);
+  ASSERT_TRUE(without.usable) << without.message;
+  EXPECT_GT(occ_test::IndependentMaxDistanceMm(without.curve, request.points),
+            kFarAboveToleranceFactor * kToleranceMm);
+  EXPECT_TRUE(Contains(without.message, "far above tolerance")) << without.message;
+}
+
 TEST(OccVariationalFitter, OptionsRejectWhatTheConversionCannotHold) {
   std::string why;
   OccVariationalOptions o;

@@ -26,6 +26,15 @@ std::vector<Eigen::Vector3d> SampleNoisyArc(double radius_mm, double sweep_rad, 
   return out;
 }
 
+std::vector<Eigen::Vector3d> SampleWavyCurve(int count) {
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 0; i < count; ++i) {
+    const double x = 30.0 * i / (count - 1);
+    out.emplace_back(x, 2.0 * std::sin(x), 0.5 * std::cos(0.7 * x));
+  }
+  return out;
+}
+
 BSplineCurve ReferenceCubic() {
   BSplineCurve c;
   c.degree = 3;

@@ -20,6 +20,11 @@ std::vector<Eigen::Vector3d> SampleArc(double radius_mm, double sweep_rad, int c
 std::vector<Eigen::Vector3d> SampleNoisyArc(double radius_mm, double sweep_rad, int count,
                                             double noise_mm, unsigned seed);
 
+// `count` points, evenly spaced in x over [0, 30] mm, of the wavy space curve
+// (x, 2 sin x, 0.5 cos 0.7x): many curvature changes, so a smooth fit is
+// limited by the tolerance rather than by the data.
+std::vector<Eigen::Vector3d> SampleWavyCurve(int count);
+
 // A non-planar cubic B-spline with 7 control points and non-uniform knots.
 BSplineCurve ReferenceCubic();
 
