@@ -302,7 +302,12 @@ Status MachineState::ApplyMotion(const Block& block, const BlockWords& words,
         motion_ = g.info.code;
     }
   }
-  if (!words.HasXyz() && !words.HasOtherAxes()) return Status::Ok();
+  const bool has_axes = words.HasXyz() || words.HasOtherAxes();
+  // An explicit G0/G1 without axis words moves to where the tool is, as in
+  // rs274 (CAM writes "G1 F800" to set the feed): a zero-length move.
+  const bool explicit_straight = g.present && (g.info.code == GCode::kRapid ||
+                                               g.info.code == GCode::kLinear);
+  if (!has_axes && !explicit_straight) return Status::Ok();
   if (!motion_) {
     return Fail(block, words.first_column, "axis words with no active motion mode (G0/G1/G2/G3)");
   }

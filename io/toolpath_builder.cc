@@ -9,12 +9,15 @@ bool IsRefittableG1(const Program& program, std::size_t block_index, const Move*
       !block.o_keyword.empty()) {
     return false;
   }
+  bool has_axis = false;
   for (const Word& word : program.WordsOf(block)) {
     switch (word.letter) {
-      case 'N':
       case 'X':
       case 'Y':
       case 'Z':
+        has_axis = true;
+        break;
+      case 'N':
       case 'F':
         break;
       case 'G':
@@ -24,7 +27,7 @@ bool IsRefittableG1(const Program& program, std::size_t block_index, const Move*
         return false;
     }
   }
-  return move->absolute_distance && move->units_per_minute_feed && !move->cutter_compensation &&
+  return has_axis && move->absolute_distance && move->units_per_minute_feed && !move->cutter_compensation &&
          !move->moves_other_axes && move->feed_mm_per_min > 0.0 && move->StartKnown() &&
          move->EndKnown();
 }

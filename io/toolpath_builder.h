@@ -11,8 +11,9 @@
 //   without cutter compensation (G41/G42), with a known feed > 0, from a
 //   start where X, Y and Z are all known (so its end is known too).
 // Every other block (rapids, arcs, M codes, comments, blank lines, an
-// inline-commented G1, a G1 from an unknown position, a feed-only `F` line)
-// is pass-through and breaks the run. Zero-length G1 moves are kept in their
+// inline-commented G1, a G1 from an unknown position, a feed-only `F` line,
+// a `G1 F800` line without axes, which is a zero-length move) is
+// pass-through and breaks the run. Zero-length G1 moves are kept in their
 // run (their points repeat). A feed change inside a run is allowed.
 
 #include "io/program.h"
