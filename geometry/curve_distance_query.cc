@@ -50,6 +50,13 @@ CurveDistanceQuery::CurveDistanceQuery(const BSplineCurve& curve) : curve_(curve
   std::string why;
   CHECK(curve.IsValid(&why)) << why;
   spans_ = ToBezierSpans(curve);
+  const int p = curve.degree;
+  for (int i = 0; i <= p; ++i) {
+    for (int j = 0; j <= p; ++j) {
+      pair_weights_.push_back(Binomial(p, i) * Binomial(p, j) / Binomial(2 * p, i + j));
+    }
+  }
+  leaf_of_span_.assign(spans_.size(), -1);
   nodes_.reserve(2 * spans_.size());
   Build(0, NumSpans() - 1);
 }
@@ -61,6 +68,7 @@ int CurveDistanceQuery::Build(int first_span, int last_span) {
   node.first_span = first_span;
   node.last_span = last_span;
   if (first_span == last_span) {
+    leaf_of_span_[first_span] = index;
     const std::vector<Eigen::Vector3d>& b = spans_[first_span].points;
     node.lo = node.hi = b[0];
     for (const Eigen::Vector3d& q : b) {
@@ -96,7 +104,10 @@ CurveProjection CurveDistanceQuery::ProjectNear(const Eigen::Vector3d& point, in
   first_span = std::max(first_span, 0);
   last_span = std::min(last_span, NumSpans() - 1);
   Best best;
-  for (int s = first_span; s <= last_span; ++s) SearchSpan(s, point, &best);
+  for (int s = first_span; s <= last_span; ++s) {
+    const Node& leaf = nodes_[leaf_of_span_[s]];
+    if (BoxDistanceSq(leaf.lo, leaf.hi, point) < best.PruneLevel()) SearchSpan(s, point, &best);
+  }
   SearchTree(0, point, first_span, last_span, &best);
   CurveProjection out;
   out.parameter = best.parameter;
@@ -128,28 +139,31 @@ void CurveDistanceQuery::SearchSpan(int span, const Eigen::Vector3d& point, Best
   // first and last span).
   Consider(spans_[span].u0, point, best);
   Consider(spans_[span].u1, point, best);
-  std::vector<double> c(2 * p + 1, 0.0);
+  std::array<Eigen::Vector3d, kMaxBSplineDegree + 1> q;
+  for (int i = 0; i <= p; ++i) q[i] = b[i] - point;
+  Coefficients c;
+  c.n = 2 * p + 1;
+  c.c.fill(0.0);
   for (int i = 0; i <= p; ++i) {
-    for (int j = 0; j <= p; ++j) {
-      c[i + j] += Binomial(p, i) * Binomial(p, j) * (b[i] - point).dot(b[j] - point);
-    }
+    for (int j = 0; j <= p; ++j) c.c[i + j] += pair_weights_[i * (p + 1) + j] * q[i].dot(q[j]);
   }
-  for (int k = 0; k <= 2 * p; ++k) c[k] /= Binomial(2 * p, k);
   SearchInterval(span, c, 0.0, 1.0, 0, point, best);
 }
 
-void CurveDistanceQuery::SearchInterval(int span, const std::vector<double>& c, double t0,
+void CurveDistanceQuery::SearchInterval(int span, const Coefficients& coefficients, double t0,
                                         double t1, int depth, const Eigen::Vector3d& point,
                                         Best* best) const {
-  if (*std::min_element(c.begin(), c.end()) >= best->PruneLevel()) return;
+  const double* c = coefficients.c.data();
+  const int size = coefficients.n;
+  if (*std::min_element(c, c + size) >= best->PruneLevel()) return;
   const BezierSpan& s = spans_[span];
   const auto to_u = [&s](double t) { return s.u0 + t * (s.u1 - s.u0); };
   // Signs of the differences, ignoring those lost in round-off.
   double scale = 0.0;
-  for (double v : c) scale = std::max(scale, std::abs(v));
+  for (int k = 0; k < size; ++k) scale = std::max(scale, std::abs(c[k]));
   const double zero = 64 * std::numeric_limits<double>::epsilon() * scale;
   int changes = 0, first_sign = 0, last_sign = 0;
-  for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+  for (int k = 0; k + 1 < size; ++k) {
     const double d = c[k + 1] - c[k];
     const int sign = d > zero ? 1 : (d < -zero ? -1 : 0);
     if (sign == 0) continue;
@@ -158,7 +172,7 @@ void CurveDistanceQuery::SearchInterval(int span, const std::vector<double>& c, 
     last_sign = sign;
   }
   if (changes == 0) {
-    Consider(to_u(c.front() <= c.back() ? t0 : t1), point, best);
+    Consider(to_u(c[0] <= c[size - 1] ? t0 : t1), point, best);
     return;
   }
   if (changes == 1) {
@@ -178,15 +192,16 @@ void CurveDistanceQuery::SearchInterval(int span, const std::vector<double>& c, 
     return;
   }
   // de Casteljau at 1/2 on the scalar Bernstein coefficients.
-  std::vector<double> left(c.size()), right(c.size()), work = c;
-  const int n = static_cast<int>(c.size()) - 1;
+  Coefficients left, right, work = coefficients;
+  left.n = right.n = size;
+  const int n = size - 1;
   for (int r = 0; r <= n; ++r) {
-    left[r] = work[0];
-    right[n - r] = work[n - r];
-    for (int k = 0; k < n - r; ++k) work[k] = 0.5 * (work[k] + work[k + 1]);
+    left.c[r] = work.c[0];
+    right.c[n - r] = work.c[n - r];
+    for (int k = 0; k < n - r; ++k) work.c[k] = 0.5 * (work.c[k] + work.c[k + 1]);
   }
-  const double left_min = *std::min_element(left.begin(), left.end());
-  const double right_min = *std::min_element(right.begin(), right.end());
+  const double left_min = *std::min_element(left.c.begin(), left.c.begin() + size);
+  const double right_min = *std::min_element(right.c.begin(), right.c.begin() + size);
   if (left_min <= right_min) {
     SearchInterval(span, left, t0, tm, depth + 1, point, best);
     SearchInterval(span, right, tm, t1, depth + 1, point, best);

@@ -22,10 +22,12 @@
 // spans' Bezier points, visited nearest box first and pruned the same way.
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "geometry/bezier_span.h"
 #include "geometry/bspline_curve.h"
+#include "geometry/bspline_kernel.h"
 
 namespace tpfit {
 
@@ -54,6 +56,11 @@ class CurveDistanceQuery {
 
  private:
   struct Best;
+  // Bernstein coefficients of a squared distance (degree 2p); n_ are used.
+  struct Coefficients {
+    std::array<double, 2 * kMaxBSplineDegree + 1> c;
+    int n = 0;
+  };
   struct Node {
     Eigen::Vector3d lo, hi;  // box, mm
     int first_span = 0, last_span = 0;  // inclusive span range
@@ -63,7 +70,7 @@ class CurveDistanceQuery {
   void SearchTree(int node, const Eigen::Vector3d& point, int skip_first, int skip_last,
                   Best* best) const;
   void SearchSpan(int span, const Eigen::Vector3d& point, Best* best) const;
-  void SearchInterval(int span, const std::vector<double>& c, double t0, double t1, int depth,
+  void SearchInterval(int span, const Coefficients& c, double t0, double t1, int depth,
                       const Eigen::Vector3d& point, Best* best) const;
   void Consider(double u, const Eigen::Vector3d& point, Best* best) const;
   void NewtonOnBracket(double ua, double ub, const Eigen::Vector3d& point, Best* best) const;
@@ -71,6 +78,9 @@ class CurveDistanceQuery {
   const BSplineCurve& curve_;
   std::vector<BezierSpan> spans_;
   std::vector<Node> nodes_;
+  std::vector<int> leaf_of_span_;  // node index of each span's leaf
+  // pair_weights_[i * (p+1) + j] = C(p,i) C(p,j) / C(2p,i+j).
+  std::vector<double> pair_weights_;
 };
 
 }  // namespace tpfit
