@@ -9,6 +9,7 @@
 //   - after a produced curve, notes the known bad successes without dropping
 //     the curve: estimated max deviation far above the tolerance, and
 //     near-interpolation (as many control points as data points, or more).
+// OCC reports no iteration count, so FitResult.iterations stays 0.
 
 #include <functional>
 #include <string>

@@ -5,6 +5,7 @@
 #include <GeomAPI_PointsToBSpline.hxx>
 #include <GeomAbs_Shape.hxx>
 
+#include "solvers/occ/occ_continuity.h"
 #include "solvers/occ/occ_curve_conversion.h"
 #include "solvers/occ/occ_fit_guard.h"
 
@@ -12,17 +13,6 @@ namespace tpfit {
 namespace {
 
 constexpr int kCubic = 3;
-
-GeomAbs_Shape ToOccContinuity(int continuity) {
-  switch (continuity) {
-    case 0:
-      return GeomAbs_C0;
-    case 1:
-      return GeomAbs_C1;
-    default:
-      return GeomAbs_C2;
-  }
-}
 
 // What this method cannot honour, said rather than silently dropped.
 void NoteUnsupportedRequest(const FitRequest& req, FitResult* result) {

@@ -9,23 +9,13 @@
 #include <TColStd_HArray1OfReal.hxx>
 
 #include "geometry/bspline_kernel.h"
+#include "solvers/occ/occ_continuity.h"
 #include "solvers/occ/occ_curve_conversion.h"
 #include "solvers/occ/occ_fit_guard.h"
 #include "solvers/occ/occ_multiline.h"
 
 namespace tpfit {
 namespace {
-
-GeomAbs_Shape ToOccContinuity(int continuity) {
-  switch (continuity) {
-    case 0:
-      return GeomAbs_C0;
-    case 1:
-      return GeomAbs_C1;
-    default:
-      return GeomAbs_C2;
-  }
-}
 
 // One couple per data point: the ends carry the request's constraints, every
 // interior point is approximated only.
@@ -99,7 +89,6 @@ FitResult OccVariationalFitter::Fit(const FitRequest& request) const {
       return false;
     }
     result->reported_max_error_mm = var.MaxError();
-    result->iterations = o.num_iterations;
     const Handle(TColStd_HArray1OfReal)& parameters = var.Parameters();
     if (!parameters.IsNull() && parameters->Length() == n) {
       for (int i = parameters->Lower(); i <= parameters->Upper(); ++i) {
