@@ -151,6 +151,21 @@ TEST(PointCurveDistance, OrderedSearchEqualsGlobalSearch) {
   }
 }
 
+TEST(PointCurveDistance, MatchesDenseSamplingForOtherDegrees) {
+  const std::vector<Eigen::Vector3d> polygon = {{0, 0, 0}, {3, 1, 0},  {1, 4, 1}, {5, 5, 0},
+                                                {2, 0, 2}, {6, -1, 0}, {7, 3, 1}};
+  for (int degree : {1, 2, 5}) {
+    BSplineCurve curve;
+    curve.degree = degree;
+    curve.control_points = polygon;
+    curve.knots = ClampedUniformKnots(static_cast<int>(polygon.size()), degree);
+    const DenseSamples s = Sample(curve);
+    std::mt19937_64 rng(degree);
+    std::uniform_real_distribution<double> x(-1, 8), y(-2, 6), z(-1, 3);
+    for (int i = 0; i < 15; ++i) ExpectExactAgainstSamples(curve, s, {x(rng), y(rng), z(rng)});
+  }
+}
+
 TEST(PointCurveDistance, HandlesEmptyInputAndSingleSpanLine) {
   BSplineCurve line = FromControlPoints({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}});
   EXPECT_TRUE(DistancesToCurve(line, {}).empty());
