@@ -37,4 +37,4 @@ int UsageError(const std::string& verb, const std::string& message);
 #define TPFIT_CONCAT(a, b) TPFIT_CONCAT_INNER(a, b)
 #define TPFIT_REGISTER_COMMAND(...)                                       \
   static const ::tpfit::apps::CommandRegistrar TPFIT_CONCAT(kRegistrar_, \
-                                                            __LINE__)(::tpfit::apps::Command{__VA_ARGS__})
+                                                            __LINE__)(::tpfit::apps::Command(__VA_ARGS__))

@@ -5,7 +5,9 @@
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
+#include <algorithm>
 #include <iostream>
+#include <string>
 
 #include "apps/command_registry.h"
 
@@ -62,9 +64,23 @@ int main(int argc, char** argv) {
   }
   // Drop the verb and let gflags parse the rest; `--help` after a verb shows
   // the flags of the whole program (gflags has no per-verb scoping).
+  // Flags may be spelled with dashes (--allow-violations) or underscores
+  // (gflags' own spelling); the name part is normalised to underscores.
+  std::vector<std::string> storage;
+  for (int i = 2; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a.size() > 2 && a[0] == '-') {
+      const std::size_t start = a[1] == '-' ? 2 : 1;
+      const std::size_t end = std::min(a.find('='), a.size());
+      for (std::size_t k = start; k < end; ++k) {
+        if (a[k] == '-') a[k] = '_';
+      }
+    }
+    storage.push_back(a);
+  }
   std::vector<char*> args;
   args.push_back(argv[0]);
-  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  for (std::string& a : storage) args.push_back(a.data());
   int n = static_cast<int>(args.size());
   char** a = args.data();
   gflags::ParseCommandLineFlags(&n, &a, /*remove_flags=*/true);

@@ -1,5 +1,6 @@
 #include "pipeline/hbp_three_point_arc.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace tpfit {

@@ -1,6 +1,7 @@
 #include "pipeline/resample.h"
 
 #include <algorithm>
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace tpfit {

@@ -1,0 +1,189 @@
+// tpfit fit FILE --tolerance MM -o OUT [--out DIR] [--dialect NAME] ...
+// The main job: the whole pipeline of the paper on a G-code file, writing
+// the fitted program (atomically, with the tolerance certificate in its
+// header) and, with --out, the report, splines, evaluations and figures.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "apps/command_registry.h"
+#include "apps/common_flags.h"
+#include "apps/fit_artifacts.h"
+#include "base/atomic_file.h"
+#include "experiments/fit_option_table.h"
+#include "io/gcode_reader.h"
+#include "io/gcode_writer.h"
+#include "pipeline/fit_output.h"
+#include "pipeline/fit_report.h"
+#include "pipeline/fit_toolpath.h"
+
+DEFINE_string(o, "", "fit: the fitted G-code file to write");
+DEFINE_string(dialect, "g1", "fit: output dialect: g1 | sinumerik | fanuc | linuxcnc");
+DEFINE_int32(decimals, -1, "fit: coordinate decimals; -1: 4 for mm programs, 6 for inch");
+DEFINE_bool(allow_violations, false,
+            "fit: write the output even when points lie outside the tolerance (marked)");
+DEFINE_string(set, "", "fit/compare/sweep: option overrides key=value,key=value (see README)");
+DEFINE_double(mu, -1.0, "fit: smoothing weight mu in [0,1]; -1 keeps the default (0.8)");
+DEFINE_int32(min_run_moves, 3, "fit: G1 runs with fewer moves pass through unchanged");
+
+namespace tpfit::apps {
+namespace {
+
+int Fail(const Status& s) {
+  std::cerr << "tpfit fit: " << s.message() << "\n";
+  return s.ExitCode();
+}
+
+// The certificate as comment lines for the output's header.
+std::vector<std::string> HeaderComments(const FitReportInput& r) {
+  char buf[400];
+  std::snprintf(buf, sizeof(buf),
+                "(tpfit %s fit: tolerance %.6g mm, dialect %s, %zu points checked, max deviation "
+                "%.6g mm, mean %.6g mm, violations %zu)",
+                r.software_version.c_str(), r.tolerance_mm, r.dialect.c_str(),
+                r.total_check.points_checked, r.total_check.max_deviation_mm,
+                r.total_check.mean_deviation_mm, r.total_check.violations);
+  std::vector<std::string> lines = {buf};
+  if (r.total_check.violations > 0) {
+    lines.push_back("(tpfit WARNING: points outside the tolerance band, written with "
+                    "--allow-violations)");
+  }
+  return lines;
+}
+
+// Inserts the header lines at the top, after a leading '%' line if any (a
+// '%' must stay the first line for interpreters that require it).
+std::string InsertHeader(const std::string& text, const std::vector<std::string>& header,
+                         const std::string& eol) {
+  std::size_t at = 0;
+  if (!text.empty() && text[0] == '%') {
+    const std::size_t nl = text.find('\n');
+    at = nl == std::string::npos ? text.size() : nl + 1;
+  }
+  std::string block;
+  for (const std::string& h : header) block += h + eol;
+  std::string out = text.substr(0, at);
+  if (at == text.size() && at > 0 && text.back() != '\n') out += eol;
+  return out + block + text.substr(at);
+}
+
+int RunFit(const std::vector<std::string>& args) {
+  if (args.size() != 1) return UsageError("fit", "expected exactly one input FILE");
+  if (FLAGS_o.empty()) return UsageError("fit", "missing -o OUT (the fitted G-code file)");
+  const std::string input = args[0];
+  if (std::filesystem::absolute(FLAGS_o) == std::filesystem::absolute(input)) {
+    return UsageError("fit", "-o must not be the input file");
+  }
+
+  FitPipelineOptions options;
+  OptionMap overrides;
+  if (Status s = ParseOptionAssignments(FLAGS_set, &overrides); !s.ok()) return Fail(s);
+  if (!(FLAGS_tolerance > 0.0) || !std::isfinite(FLAGS_tolerance)) {
+    return Fail(Status::InvalidInput("--tolerance must be a positive number of mm, got " +
+                                     std::to_string(FLAGS_tolerance)));
+  }
+  overrides["tolerance_mm"] = FLAGS_tolerance;
+  if (FLAGS_mu >= 0.0) overrides["smoothing.mu"] = FLAGS_mu;
+  if (Status s = ApplyFitOptions(overrides, &options); !s.ok()) return Fail(s);
+  options.threads = FLAGS_threads;
+  SplineDialect dialect;
+  if (Status s = ParseSplineDialect(FLAGS_dialect, &dialect); !s.ok()) return Fail(s);
+
+  Program program;
+  if (Status s = ReadProgramFile(input, &program); !s.ok()) return Fail(s);
+  for (const std::string& note : program.notes) std::cerr << "note: " << note << "\n";
+  const int decimals =
+      FLAGS_decimals >= 0 ? FLAGS_decimals : (program.units == LengthUnits::kInch ? 6 : 4);
+  SplineDialectOptions dialect_options;
+  if (Status s = MakeDialectOptions(program, options, dialect, decimals, &dialect_options);
+      !s.ok()) {
+    return Fail(s);
+  }
+
+  const ToolPath& toolpath = program.toolpath;
+  std::cerr << "tpfit fit: " << input << ": " << toolpath.runs.size() << " G1 runs, "
+            << toolpath.TotalG1Moves() << " G1 moves\n";
+  const ToolPathFitResult fit = FitToolPath(toolpath, options, [](std::size_t done, std::size_t n) {
+    if (done == n || done % 500 == 0) std::cerr << "\r  fitting spans " << done << "/" << n << std::flush;
+  });
+  std::cerr << "\n";
+
+  FitReportInput report;
+  report.input_file = input;
+  report.output_file = FLAGS_o;
+  report.dialect = SplineDialectName(dialect);
+  report.software_version = TPFIT_VERSION;
+  report.options_json = FitOptionsJson(options);
+  report.tolerance_mm = options.tolerance_mm;
+  report.fit = &fit;
+  report.violations_allowed = FLAGS_allow_violations;
+  report.input_g1_moves = toolpath.TotalG1Moves();
+  report.total_check.tolerance_mm = options.tolerance_mm;
+  RunLineReplacements replacements;
+  for (std::size_t r = 0; r < toolpath.runs.size(); ++r) {
+    const RunFitResult& run_fit = fit.runs[r];
+    bool any_cubic = false;
+    for (const FittedPiece& p : run_fit.pieces) any_cubic |= p.curve.degree == 3;
+    const bool replace =
+        any_cubic && toolpath.runs[r].num_moves() >= static_cast<std::size_t>(FLAGS_min_run_moves);
+    report.run_replaced.push_back(replace);
+    if (!replace) {
+      report.run_checks.push_back(ToleranceCheck{options.tolerance_mm});
+      continue;
+    }
+    RunOutput out;
+    if (Status s = BuildRunOutput(program, r, run_fit, options, dialect_options, &out); !s.ok()) {
+      return Fail(s);
+    }
+    report.run_checks.push_back(out.check);
+    MergeToleranceCheck(out.check, &report.total_check);
+    report.output_lines += out.lines.size();
+    replacements[r] = std::move(out.lines);
+  }
+
+  if (report.total_check.violations > 0 && !FLAGS_allow_violations) {
+    std::size_t worst_run = 0;
+    for (std::size_t r = 0; r < report.run_checks.size(); ++r) {
+      if (report.run_checks[r].max_deviation_mm > report.run_checks[worst_run].max_deviation_mm) {
+        worst_run = r;
+      }
+    }
+    const ToleranceCheck& w = report.run_checks[worst_run];
+    const std::size_t block =
+        toolpath.runs[worst_run].first_block + (w.worst_point == 0 ? 0 : w.worst_point - 1);
+    const SourceLocation where{input, program.blocks[block].line, 1};
+    return Fail(Status::Unreachable(
+        where.ToString() + ": " + std::to_string(report.total_check.violations) +
+        " points lie outside the " + std::to_string(options.tolerance_mm) +
+        " mm tolerance band (worst " + std::to_string(w.max_deviation_mm) +
+        " mm); nothing written (--allow_violations writes it anyway, marked)"));
+  }
+
+  std::string text;
+  if (Status s = WriteProgramToString(program, replacements, &text); !s.ok()) return Fail(s);
+  const std::string eol = program.dominant_line_ending == LineEnding::kCrLf ? "\r\n" : "\n";
+  text = InsertHeader(text, HeaderComments(report), eol);
+  if (!FLAGS_out.empty()) {
+    if (Status s = WriteFitArtifacts(program, fit, options, &report, FLAGS_out, FLAGS_figures);
+        !s.ok()) {
+      return Fail(s);
+    }
+  }
+  if (Status s = WriteFileAtomically(FLAGS_o, text); !s.ok()) return Fail(s);
+  std::cerr << "tpfit fit: wrote " << FLAGS_o << ": " << fit.totals.control_points
+            << " control points for " << fit.totals.input_points << " G1 points, max deviation "
+            << report.total_check.max_deviation_mm << " mm, " << report.total_check.violations
+            << " violations, " << fit.seconds << " s\n";
+  return 0;
+}
+
+TPFIT_REGISTER_COMMAND({"fit",
+                        "tpfit fit FILE --tolerance MM -o OUT [--out DIR] [--dialect g1|sinumerik|"
+                        "fanuc|linuxcnc] [--set key=value,...] [--allow_violations]",
+                        "fit G1 runs with tolerance-banded cubic B-splines (the paper's pipeline)",
+                        RunFit});
+
+}  // namespace
+}  // namespace tpfit::apps
