@@ -25,9 +25,9 @@ constexpr double kNoiseMm = 0.01;
 std::vector<Eigen::Vector3d> OrderedPoints(const BSplineCurve& curve, int count) {
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < count; ++i) {
-    points.push_back(curve.Evaluate(curve.StartParameter() +
-                                    (curve.EndParameter() - curve.StartParameter()) * i /
-                                        (count - 1.0)));
+    points.push_back(
+        curve.Evaluate(curve.StartParameter() +
+                       (curve.EndParameter() - curve.StartParameter()) * i / (count - 1.0)));
   }
   return AddGaussianNoise(points, kNoiseMm, kSeed);
 }

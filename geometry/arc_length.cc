@@ -78,31 +78,45 @@ std::vector<double> SpanArcLengths(const BSplineCurve& curve, double relative_to
   return lengths;
 }
 
-double ParameterAtArcLength(const BSplineCurve& curve, double s_mm) {
-  if (s_mm <= 0.0) return curve.StartParameter();
-  const std::vector<double> breaks = curve.Breakpoints();
-  const std::vector<double> lengths = SpanArcLengths(curve);
-  double before = 0.0;
-  std::size_t span = 0;
-  while (span + 1 < lengths.size() && before + lengths[span] < s_mm) before += lengths[span++];
-  if (span + 1 == lengths.size() && before + lengths[span] <= s_mm) return curve.EndParameter();
-  const double rest = s_mm - before;
-  double lo = breaks[span], hi = breaks[span + 1];
+ArcLengthTable::ArcLengthTable(const BSplineCurve& curve) : curve_(curve) {
+  breaks_ = curve.Breakpoints();
+  cumulative_mm_.push_back(0.0);
+  for (double length : SpanArcLengths(curve))
+    cumulative_mm_.push_back(cumulative_mm_.back() + length);
+}
+
+double ArcLengthTable::ParameterAt(double s_mm) const {
+  if (s_mm <= 0.0) return curve_.StartParameter();
+  if (s_mm >= cumulative_mm_.back()) return curve_.EndParameter();
+  // The span with cumulative[span] <= s < cumulative[span + 1].
+  const std::size_t span = static_cast<std::size_t>(
+      std::upper_bound(cumulative_mm_.begin(), cumulative_mm_.end(), s_mm) -
+      cumulative_mm_.begin() - 1);
+  const double span_length = cumulative_mm_[span + 1] - cumulative_mm_[span];
+  const double rest = s_mm - cumulative_mm_[span];
+  double lo = breaks_[span], hi = breaks_[span + 1];
   const double start = lo;
   const double tolerance = kParameterTolerance * (hi - lo);
   // Initial guess: linear in the span's length.
-  double u = lo + (hi - lo) * std::clamp(rest / std::max(lengths[span], 1e-300), 0.0, 1.0);
+  double u = lo + (hi - lo) * std::clamp(rest / std::max(span_length, 1e-300), 0.0, 1.0);
   for (int it = 0; it < kMaxRootIterations && hi - lo > tolerance; ++it) {
-    const double g = SpanPieceLength(curve, start, u, 1e-13) - rest;
-    if (g > 0) hi = u; else lo = u;
+    const double g = SpanPieceLength(curve_, start, u, 1e-13) - rest;
     if (g == 0) return u;
-    const double speed = Speed(curve, u);
+    if (g > 0)
+      hi = u;
+    else
+      lo = u;
+    const double speed = Speed(curve_, u);
     double next = speed > 0 ? u - g / speed : lo - 1.0;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // safeguard
     if (std::abs(next - u) <= tolerance) return next;
     u = next;
   }
   return u;
+}
+
+double ParameterAtArcLength(const BSplineCurve& curve, double s_mm) {
+  return ArcLengthTable(curve).ParameterAt(s_mm);
 }
 
 }  // namespace tpfit

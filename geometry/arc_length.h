@@ -28,4 +28,20 @@ std::vector<double> SpanArcLengths(const BSplineCurve& curve, double relative_to
 // leaves it or |C'| vanishes. Result accurate to ~1e-12 of the span width.
 double ParameterAtArcLength(const BSplineCurve& curve, double s_mm);
 
+// The span lengths of one curve, computed once, for many ParameterAt calls
+// (ParameterAtArcLength recomputes them per call). The curve must outlive
+// the table.
+class ArcLengthTable {
+ public:
+  explicit ArcLengthTable(const BSplineCurve& curve);
+  double TotalLength() const { return cumulative_mm_.back(); }  // mm
+  // As ParameterAtArcLength(curve, s_mm).
+  double ParameterAt(double s_mm) const;
+
+ private:
+  const BSplineCurve& curve_;
+  std::vector<double> breaks_;
+  std::vector<double> cumulative_mm_;  // length before each breakpoint
+};
+
 }  // namespace tpfit

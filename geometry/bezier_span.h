@@ -11,8 +11,8 @@
 namespace tpfit {
 
 struct BezierSpan {
-  double u0 = 0.0;  // parameter at t = 0
-  double u1 = 0.0;  // parameter at t = 1; u = u0 + t (u1 - u0)
+  double u0 = 0.0;                      // parameter at t = 0
+  double u1 = 0.0;                      // parameter at t = 1; u = u0 + t (u1 - u0)
   std::vector<Eigen::Vector3d> points;  // degree + 1 Bezier control points, mm
 };
 

@@ -233,7 +233,10 @@ void CurveDistanceQuery::NewtonOnBracket(double ua, double ub, const Eigen::Vect
     const double f = d[1].dot(r);
     const double fp = d[2].dot(r) + d[1].squaredNorm();
     if (f == 0.0) break;
-    if (f < 0) lo = u; else hi = u;
+    if (f < 0)
+      lo = u;
+    else
+      hi = u;
     double next = fp > 0 ? u - f / fp : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const bool converged = std::abs(next - u) <= tolerance;

@@ -62,9 +62,9 @@ class CurveDistanceQuery {
     int n = 0;
   };
   struct Node {
-    Eigen::Vector3d lo, hi;  // box, mm
+    Eigen::Vector3d lo, hi;             // box, mm
     int first_span = 0, last_span = 0;  // inclusive span range
-    int left = -1, right = -1;  // children, -1 for a leaf
+    int left = -1, right = -1;          // children, -1 for a leaf
   };
   int Build(int first_span, int last_span);
   void SearchTree(int node, const Eigen::Vector3d& point, int skip_first, int skip_last,

@@ -65,8 +65,8 @@ template <typename T>
 bool NearlyStraight(const Vector3T<T>& d1, const Vector3T<T>& d2) {
   const T speed_sq = d1.squaredNorm();
   const T cross_sq = d1.cross(d2).squaredNorm();
-  const T straight = T(kStraightCurvaturePerMm * kStraightCurvaturePerMm) * speed_sq * speed_sq *
-                     speed_sq;
+  const T straight =
+      T(kStraightCurvaturePerMm * kStraightCurvaturePerMm) * speed_sq * speed_sq * speed_sq;
   const T round_off =
       T(kParallelCrossFraction * kParallelCrossFraction) * speed_sq * d2.squaredNorm();
   return !(speed_sq > T(0.0)) || !(cross_sq > straight) || !(cross_sq > round_off);

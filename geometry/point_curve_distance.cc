@@ -15,10 +15,9 @@ std::vector<CurveProjection> ProjectOrderedPoints(const BSplineCurve& curve,
   int previous_span = -1;
   for (const Eigen::Vector3d& p : points) {
     const CurveProjection projection =
-        previous_span < 0
-            ? query.Project(p)
-            : query.ProjectNear(p, previous_span - kOrderedSearchWindowSpans,
-                                previous_span + kOrderedSearchWindowSpans);
+        previous_span < 0 ? query.Project(p)
+                          : query.ProjectNear(p, previous_span - kOrderedSearchWindowSpans,
+                                              previous_span + kOrderedSearchWindowSpans);
     previous_span = query.SpanOf(projection.parameter);
     out.push_back(projection);
   }

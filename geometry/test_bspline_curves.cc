@@ -34,7 +34,8 @@ BSplineCurve BezierCircle(double radius_mm, int segments) {
     c.control_points.push_back(on_circle(b) - handle * tangent(b));
     c.control_points.push_back(on_circle(b));
     const double knot = (i + 1.0) / segments;
-    for (int m = 0; m < (i + 1 < segments ? 3 : 4); ++m) c.knots.push_back(i + 1 < segments ? knot : 1.0);
+    for (int m = 0; m < (i + 1 < segments ? 3 : 4); ++m)
+      c.knots.push_back(i + 1 < segments ? knot : 1.0);
   }
   return c;
 }
@@ -42,7 +43,7 @@ BSplineCurve BezierCircle(double radius_mm, int segments) {
 BSplineCurve WavyTestCurve() {
   BSplineCurve c;
   c.degree = 3;
-  c.control_points = {{0, 0, 0},  {2, 3, 0.5}, {5, 2, 1},  {7, -1, 0.5}, {9, 0, -1},
+  c.control_points = {{0, 0, 0},  {2, 3, 0.5},  {5, 2, 1},  {7, -1, 0.5}, {9, 0, -1},
                       {10, 3, 0}, {12, 4, 1.5}, {15, 2, 2}, {17, 0, 1}};
   c.knots = {0, 0, 0, 0, 0.1, 0.3, 0.45, 0.6, 0.8, 1, 1, 1, 1};
   return c;

@@ -18,8 +18,8 @@ void Push(AnalyticSamples* s, const Eigen::Vector3d& p, double kappa, double tau
 
 // Arc of radius r about `centre` in the XY plane from angle a0 through
 // sweep; samples i = first..count-1 of `count` equal steps.
-void PushArc(AnalyticSamples* s, const Eigen::Vector3d& centre, double r, double a0,
-             double sweep, int count, int first) {
+void PushArc(AnalyticSamples* s, const Eigen::Vector3d& centre, double r, double a0, double sweep,
+             int count, int first) {
   for (int i = first; i < count; ++i) {
     const double a = a0 + sweep * i / (count - 1.0);
     Push(s, centre + Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0), 1.0 / r, 0.0);
@@ -73,8 +73,8 @@ AnalyticSamples StraightLine(const Eigen::Vector3d& from, const Eigen::Vector3d&
   AnalyticSamples s;
   for (int i = 0; i < count; ++i) Push(&s, from + (to - from) * (i / (count - 1.0)), 0.0, 0.0);
   std::ostringstream g;
-  g << "straight_line(from=" << from.transpose() << ", to=" << to.transpose()
-    << ", count=" << count << ")";
+  g << "straight_line(from=" << from.transpose() << ", to=" << to.transpose() << ", count=" << count
+    << ")";
   s.generator = g.str();
   return s;
 }
@@ -156,8 +156,7 @@ AnalyticSamples RoundedRectangle(double width_mm, double height_mm, double corne
 }
 
 std::vector<Eigen::Vector3d> AddGaussianNoise(const std::vector<Eigen::Vector3d>& points,
-                                              double sigma_mm, std::uint64_t seed,
-                                              bool planar_xy) {
+                                              double sigma_mm, std::uint64_t seed, bool planar_xy) {
   CHECK_GE(sigma_mm, 0.0);
   if (sigma_mm == 0.0) return points;  // normal_distribution needs sigma > 0
   std::mt19937_64 rng(seed);

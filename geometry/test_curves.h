@@ -13,7 +13,7 @@
 namespace tpfit {
 
 struct AnalyticSamples {
-  std::vector<Eigen::Vector3d> points;  // mm
+  std::vector<Eigen::Vector3d> points;   // mm
   std::vector<double> curvature_per_mm;  // one per point
   std::vector<double> torsion_per_mm;    // one per point
   // The generator and its parameters, e.g. "circle_arc(radius_mm=5, ...)",

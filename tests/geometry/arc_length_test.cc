@@ -35,8 +35,8 @@ TEST(ArcLength, CircleApproximationIsAsStated) {
   const BSplineCurve circle = BezierCircle(radius_mm, kCircleSegments);
   double max_radial = 0;
   for (int i = 0; i <= 100000; ++i) {
-    const double u = circle.StartParameter() +
-                     (circle.EndParameter() - circle.StartParameter()) * i / 100000.0;
+    const double u =
+        circle.StartParameter() + (circle.EndParameter() - circle.StartParameter()) * i / 100000.0;
     max_radial = std::max(max_radial, std::abs(circle.Evaluate(u).norm() - radius_mm));
   }
   EXPECT_LT(max_radial, kCircleRadialRelative * radius_mm);
@@ -76,6 +76,18 @@ TEST(ArcLength, ParameterAtArcLengthInvertsArcLength) {
   }
   EXPECT_EQ(ParameterAtArcLength(curve, -1.0), 0.0);
   EXPECT_EQ(ParameterAtArcLength(curve, 2 * total), 1.0);
+}
+
+TEST(ArcLength, TableAgreesWithTheFreeFunctionsOnManySpans) {
+  const BSplineCurve curve = SineWaveCurve(40, 1.5);
+  const ArcLengthTable table(curve);
+  const double total = ArcLength(curve, 0, 1);
+  EXPECT_NEAR(table.TotalLength(), total, kLengthRelative * total);
+  for (double fraction = 0.0; fraction <= 1.0; fraction += 0.0371) {
+    const double u = table.ParameterAt(fraction * total);
+    EXPECT_EQ(u, ParameterAtArcLength(curve, fraction * total));
+    EXPECT_NEAR(ArcLength(curve, 0, u), fraction * total, 1e-9 * total);
+  }
 }
 
 TEST(ArcLength, SemicubicalCuspHasItsClosedFormLength) {

@@ -112,7 +112,8 @@ BSplineCurve HermiteHelix(double r, double c, double angle_rad, int segments) {
   const double h = angle_rad / segments;
   for (int i = 0; i < segments; ++i) {
     const double t0 = i * h, t1 = (i + 1) * h;
-    const V p0(r * std::cos(t0), r * std::sin(t0), c * t0), p1(r * std::cos(t1), r * std::sin(t1), c * t1);
+    const V p0(r * std::cos(t0), r * std::sin(t0), c * t0),
+        p1(r * std::cos(t1), r * std::sin(t1), c * t1);
     if (i == 0) curve.control_points.push_back(p0);
     curve.control_points.push_back(p0 + h / 3 * HelixDerivatives(r, c, t0).d1);
     curve.control_points.push_back(p1 - h / 3 * HelixDerivatives(r, c, t1).d1);
