@@ -59,19 +59,35 @@ BlendResult BlendJoint(const BlendOptions& options, const BlendJointInput& in) {
     return r;
   };
 
-  // Foot parameters of all data points on their own neighbour.
-  const std::vector<CurveProjection> left_feet = ProjectOrderedPoints(in.left, in.left_points);
-  const std::vector<CurveProjection> right_feet = ProjectOrderedPoints(in.right, in.right_points);
+  const CurveDistanceQuery left_query(in.left);
+  const CurveDistanceQuery right_query(in.right);
+  // Foot parameters on their own neighbour of the points next to the joint:
+  // P_{i-1}, P_{i+1}, and further out only as long as a point could still
+  // fall inside the first (longest) blend. Points farther away keep their
+  // distance to the untouched part of the neighbour and are not projected.
+  const int nl = static_cast<int>(in.left_points.size());
+  const int nr = static_cast<int>(in.right_points.size());
+  std::vector<double> left_feet(nl, in.left.StartParameter());
+  std::vector<double> right_feet(nr, in.right.EndParameter());
+  left_feet[nl - 1] = in.left.EndParameter();
+  right_feet[0] = in.right.StartParameter();
+  left_feet[nl - 2] = left_query.Project(in.left_points[nl - 2]).parameter;
+  right_feet[1] = right_query.Project(in.right_points[1]).parameter;
   const double left_length = ArcLength(in.left, in.left.StartParameter(), in.left.EndParameter());
-  const double d0 = std::min(
-      HalfReferenceLength(options, in.left, left_feet[left_feet.size() - 2].parameter, true),
-      HalfReferenceLength(options, in.right, right_feet[1].parameter, false));
+  const double d0 = std::min(HalfReferenceLength(options, in.left, left_feet[nl - 2], true),
+                             HalfReferenceLength(options, in.right, right_feet[1], false));
   if (!(d0 > 0.0)) {
     result.message = "no room for a blend (neighbour point at the joint); keep the G0 joint as HBP";
     return finish(result);
   }
-  const CurveDistanceQuery left_query(in.left);
-  const CurveDistanceQuery right_query(in.right);
+  const double t1_first = ParameterAtArcLength(in.left, left_length - d0);
+  const double t2_first = ParameterAtArcLength(in.right, d0);
+  for (int i = nl - 2; i > 0 && left_feet[i] > t1_first; --i) {
+    left_feet[i - 1] = left_query.Project(in.left_points[i - 1]).parameter;
+  }
+  for (int i = 1; i + 1 < nr && right_feet[i] < t2_first; ++i) {
+    right_feet[i + 1] = right_query.Project(in.right_points[i + 1]).parameter;
+  }
 
   double d = d0;
   std::ostringstream log;
@@ -88,14 +104,24 @@ BlendResult BlendJoint(const BlendOptions& options, const BlendJointInput& in) {
     // the others stay with the trimmed neighbours.
     Attempt at;
     BlendSplineInput blend_in;
-    for (size_t i = 0; i + 1 < in.left_points.size(); ++i) {
-      (left_feet[i].parameter > t1 ? blend_in.points : at.kept_left).push_back(in.left_points[i]);
+    // Of the kept points only the nearest one on each side is re-checked
+    // against the trimmed neighbour: trimming leaves the curve unchanged up
+    // to t1, so a point whose foot is at or before t1 keeps its distance.
+    for (int i = 0; i + 1 < nl; ++i) {
+      if (left_feet[i] > t1) {
+        blend_in.points.push_back(in.left_points[i]);
+      } else if (i + 1 == nl - 1 || left_feet[i + 1] > t1) {
+        at.kept_left.push_back(in.left_points[i]);
+      }
     }
     blend_in.joint_index = static_cast<int>(blend_in.points.size());
     blend_in.points.push_back(in.left_points.back());
-    for (size_t i = 1; i < in.right_points.size(); ++i) {
-      (right_feet[i].parameter < t2 ? blend_in.points : at.kept_right)
-          .push_back(in.right_points[i]);
+    for (int i = 1; i < nr; ++i) {
+      if (right_feet[i] < t2) {
+        blend_in.points.push_back(in.right_points[i]);
+      } else if (right_feet[i - 1] < t2) {
+        at.kept_right.push_back(in.right_points[i]);
+      }
     }
     auto [left_trimmed, left_rest] = SplitCurve(in.left, t1);
     auto [right_rest, right_trimmed] = SplitCurve(in.right, t2);

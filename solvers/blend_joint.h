@@ -11,8 +11,9 @@
 //     geometry/point_curve_distance.h: the original points the blend spans
 //     lie within the tolerance of the blend; the blend, sampled at
 //     band_samples points, lies within the tolerance of the G0 path it
-//     replaces (the two neighbours); the other points lie within the
-//     tolerance of the trimmed neighbours; and the curvature condition
+//     replaces (the two neighbours); the nearest kept point on each side
+//     lies within the tolerance of its trimmed neighbour (trimming leaves
+//     the rest unchanged); and the curvature condition
 //     converged. On failure d is multiplied by shrink_factor and steps 2-3
 //     repeat, at most max_attempts times.
 // A failed blend (usable = false) leaves the caller the fallback of keeping
