@@ -133,8 +133,9 @@ TEST(MachineState, RejectsUnknownGCodeAndRepeatedWords) {
 
 TEST(MachineState, G80BesideAnotherMotionCodeIsAccepted) {
   const Trace r = ExecuteOk("G00 G17 G21 G80 G90\nX1 Y2 Z3\n");
-  ASSERT_EQ(r.moves.size(), 1u);
-  EXPECT_EQ(r.moves[0].kind, Move::Kind::kRapid);
+  ASSERT_EQ(r.moves.size(), 2u);  // the G00 alone is a zero-length move, as in rs274
+  EXPECT_EQ(r.moves[0].end_known, 0);
+  EXPECT_EQ(r.moves[1].kind, Move::Kind::kRapid);
 }
 
 TEST(MachineState, RejectsAxisWordsWithoutMotionMode) {
