@@ -10,7 +10,9 @@ Exit status: 0 when the program ran to its end, 2 on an interpreter error
 (message on stderr), 3 when the gcode module is missing.
 Usage: flatten_gcode.py program.ngc
 """
+import os
 import sys
+import tempfile
 
 try:
     import gcode
@@ -64,8 +66,13 @@ def main():
     if len(sys.argv) != 2:
         sys.stderr.write(__doc__)
         return 2
+    program = os.path.abspath(sys.argv[1])
+    # The interpreter writes its variable file (rs274ngc.var) into the
+    # working directory: keep it out of the caller's.
+    scratch = tempfile.TemporaryDirectory()
+    os.chdir(scratch.name)
     canon = FlatteningCanon()
-    result, last_line = gcode.parse(sys.argv[1], canon, "", "")
+    result, last_line = gcode.parse(program, canon, "", "")
     if result > gcode.MIN_ERROR:
         sys.stderr.write("interpreter error at line %d: %s\n" % (last_line, gcode.strerror(result)))
         return 2
