@@ -103,7 +103,8 @@ void Solve(FitState* state, bool free_parameters) {
   solver.max_num_iterations =
       free_parameters ? o.free_parameter_max_iterations : o.fixed_parameter_max_iterations;
   if (!free_parameters) solver.initial_trust_region_radius = 1e16;
-  solver.function_tolerance = o.function_tolerance;
+  solver.function_tolerance =
+      free_parameters ? o.free_parameter_function_tolerance : o.function_tolerance;
   solver.gradient_tolerance = o.gradient_tolerance;
   solver.parameter_tolerance = o.parameter_tolerance;
   solver.logging_type = ceres::SILENT;

@@ -71,7 +71,10 @@ struct ControlPointFitOptions {
   // confirms convergence.
   int fixed_parameter_max_iterations = 3;  // Ceres iterations per fixed-u solve
   int free_parameter_max_iterations = 50;  // Ceres iterations per free-u solve
-  double function_tolerance = 1e-14;       // relative cost change (Ceres)
+  double function_tolerance = 1e-14;       // relative cost change (Ceres), fixed-u solves
+  // Relative cost change ending a free-u solve (Ceres): the nonlinear solve
+  // creeps for many iterations below this without moving the curve visibly.
+  double free_parameter_function_tolerance = 1e-8;
   double gradient_tolerance = 1e-16;       // (Ceres, relative)
   double parameter_tolerance = 1e-14;      // relative step (Ceres)
   // Smallest accepted |P1 - P0| along an imposed end tangent (mm); a handle

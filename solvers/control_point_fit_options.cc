@@ -19,7 +19,7 @@ bool ControlPointFitOptions::IsValid(std::string* why) const {
   if (auto_dense_max_control_points < 4) return fail("auto_dense_max_control_points < 4");
   if (fixed_parameter_max_iterations < 1) return fail("fixed_parameter_max_iterations < 1");
   if (free_parameter_max_iterations < 1) return fail("free_parameter_max_iterations < 1");
-  if (!(function_tolerance > 0.0) || !(gradient_tolerance > 0.0) ||
+  if (!(function_tolerance > 0.0) || !(free_parameter_function_tolerance > 0.0) || !(gradient_tolerance > 0.0) ||
       !(parameter_tolerance > 0.0)) {
     return fail("Ceres tolerances must be > 0");
   }
