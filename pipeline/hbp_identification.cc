@@ -121,27 +121,37 @@ HbpResult IdentifyHardBreaks(const std::vector<Eigen::Vector3d>& points,
   // Step 2.2: refinement of candidates and the compound parameter.
   std::vector<bool> promoted(n, false);
   double sum = 0.0, max_pc = 0.0;
+  std::size_t counted = 0;
   for (std::size_t i = 1; i + 1 < n; ++i) {
     double theta = r.turn_angle_rad[i];
     if (r.tags[i].is_candidate) {
       const bool left = long_segment[i - 1] || r.tags[i - 1].is_uneven;
       const bool right = long_segment[i] || r.tags[i + 1].is_uneven;
       promoted[i] = left && right;
-      // At the run ends the missing arc is replaced by the chord direction.
-      const Eigen::Vector3d va =
-          i >= 2 ? IncomingArcTangent(p[i - 2], p[i - 1], p[i], options.collinear_sine)
-                 : Eigen::Vector3d((p[i] - p[i - 1]).normalized());
-      const Eigen::Vector3d vb =
-          i + 2 < n ? OutgoingArcTangent(p[i], p[i + 1], p[i + 2], options.collinear_sine)
-                    : Eigen::Vector3d((p[i + 1] - p[i]).normalized());
+      // Next to a run end one arc is missing: it is replaced by the tangent
+      // at P_i of the circle through P_{i-1}, P_i, P_{i+1}; with neither arc
+      // (3-point runs) both tangents are the chord directions.
+      const bool has_in = i >= 2, has_out = i + 2 < n;
+      Eigen::Vector3d va = (p[i] - p[i - 1]).normalized();
+      Eigen::Vector3d vb = (p[i + 1] - p[i]).normalized();
+      if (has_in || has_out) {
+        const Eigen::Vector3d mid = MiddleArcTangent(p[i - 1], p[i], p[i + 1]);
+        va = has_in ? IncomingArcTangent(p[i - 2], p[i - 1], p[i], options.collinear_sine) : mid;
+        vb = has_out ? OutgoingArcTangent(p[i], p[i + 1], p[i + 2], options.collinear_sine)
+                     : mid;
+      }
       theta = AngleBetween(va, vb);
       r.refined_angle_rad[i] = theta;
     }
     r.compound[i] = std::pow(2.0, Sign(ratio[i] - 2.0)) * theta * theta;
+    // P_th over the points that are not isAbsHBP (breaks anyway): with them
+    // the sharpest corner sets the threshold and hides every milder one.
+    if (r.tags[i].is_abs_hbp) continue;
     sum += r.compound[i];
     max_pc = std::max(max_pc, r.compound[i]);
+    ++counted;
   }
-  r.compound_threshold = n > 2 ? std::sqrt(sum / static_cast<double>(n - 2) * max_pc) : 0.0;
+  r.compound_threshold = counted > 0 ? std::sqrt(sum / counted * max_pc) : 0.0;
 
   // Step 3: the hard breaks.
   r.tags[0].source = r.tags[n - 1].source = HbpSource::kRunEnd;

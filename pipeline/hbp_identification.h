@@ -11,7 +11,9 @@
 // three-point-arc angle; the compound parameter P_c = 2^B theta^2 with
 // B = sign(max(d_i/d_{i+1}, d_{i+1}/d_i) - 2) (theta: the refined angle for
 // candidates, the polyline angle otherwise); P_th = sqrt(mean(P_c) max(P_c))
-// over the run's interior points.
+// over the run's interior points that are not isAbsHBP (a project decision:
+// the paper's wording includes them, but then one sharp corner raises P_th
+// above every milder corner, measured on the zigzag test path).
 // Step 3: HBPs are the run ends, feed changes, isAbsHBP points, every point
 // of a long line, candidates whose both adjacent segments are long or
 // uneven-bordered (2.2a), and candidates with P_c > P_th whose refined angle

@@ -41,6 +41,15 @@ Eigen::Vector3d OutgoingArcTangent(const Eigen::Vector3d& p_i, const Eigen::Vect
   return n > 0.0 ? Eigen::Vector3d(t / n) : Eigen::Vector3d(travel.normalized());
 }
 
+Eigen::Vector3d MiddleArcTangent(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 const Eigen::Vector3d& c) {
+  const Eigen::Vector3d u = b - a, v = c - b;
+  Eigen::Vector3d t = v / v.squaredNorm() + u / u.squaredNorm();
+  if (t.dot(c - a) < 0.0) t = -t;
+  const double n = t.norm();
+  return n > 0.0 ? Eigen::Vector3d(t / n) : Eigen::Vector3d((c - a).normalized());
+}
+
 double AngleBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
   return std::atan2(u.cross(v).norm(), u.dot(v));
 }

@@ -24,6 +24,13 @@ Eigen::Vector3d IncomingArcTangent(const Eigen::Vector3d& p_im2, const Eigen::Ve
 Eigen::Vector3d OutgoingArcTangent(const Eigen::Vector3d& p_i, const Eigen::Vector3d& p_ip1,
                                    const Eigen::Vector3d& p_ip2, double collinear_sine);
 
+// Unit tangent at the middle point b of the circle through a, b, c (by the
+// same inversion: t ~ (c-b)/|c-b|^2 - (a-b)/|a-b|^2, the chord direction for
+// a collinear triple), oriented from a towards c. Used at the second and
+// next-to-last points of a run, where one of the two arcs does not exist.
+Eigen::Vector3d MiddleArcTangent(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 const Eigen::Vector3d& c);
+
 // Angle between two vectors in [0, pi] (rad), atan2-based so that it stays
 // accurate near 0 and pi. Zero vectors give 0.
 double AngleBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& v);

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <set>
 
-#include "pipeline/hbp_test_paths.h"
+#include "tests/pipeline/hbp_test_paths.h"
 
 namespace tpfit {
 namespace {

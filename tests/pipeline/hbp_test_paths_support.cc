@@ -1,7 +1,7 @@
 #include <cmath>
 #include <random>
 
-#include "pipeline/hbp_test_paths.h"
+#include "tests/pipeline/hbp_test_paths.h"
 
 namespace tpfit::testing {
 
