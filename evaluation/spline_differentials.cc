@@ -5,6 +5,7 @@
 #include "evaluation/spline_sampling.h"
 #include "geometry/arc_length.h"
 #include "geometry/bspline_kernel.h"
+#include "geometry/frenet.h"
 
 namespace tpfit {
 namespace {
@@ -61,12 +62,6 @@ StationValues Mean(const StationValues& a, const StationValues& b) {
 }
 
 }  // namespace
-
-Vector3d CurvatureVector(const Vector3d& d1, const Vector3d& d2) {
-  const double v2 = d1.squaredNorm();
-  if (v2 == 0.0) return Vector3d::Zero();
-  return d1.cross(d2).cross(d1) / (v2 * v2);
-}
 
 DifferentialSamples ComputeSplineDifferentials(const std::vector<BSplineCurve>& curves,
                                                const EvaluationOptions& options) {
@@ -126,7 +121,7 @@ std::vector<KnotJump> MeasureKnotJumps(const std::vector<BSplineCurve>& curves) 
       j.is_join = true;
       j.second_derivative_jump_mm = (right[2] - left[2]).norm();
       j.curvature_vector_jump_per_mm =
-          (CurvatureVector(right[1], right[2]) - CurvatureVector(left[1], left[2])).norm();
+          (CurvatureVector<double>(right[1], right[2]) - CurvatureVector<double>(left[1], left[2])).norm();
       jumps.push_back(j);
     }
     for (std::size_t b = 1; b + 1 < breaks.size(); ++b) {
@@ -140,7 +135,7 @@ std::vector<KnotJump> MeasureKnotJumps(const std::vector<BSplineCurve>& curves) 
       j.s_mm = s_offset + ArcLength(curve, curve.StartParameter(), u);
       j.second_derivative_jump_mm = (right[2] - left[2]).norm();
       j.curvature_vector_jump_per_mm =
-          (CurvatureVector(right[1], right[2]) - CurvatureVector(left[1], left[2])).norm();
+          (CurvatureVector<double>(right[1], right[2]) - CurvatureVector<double>(left[1], left[2])).norm();
       jumps.push_back(j);
     }
     s_offset += ArcLength(curve, curve.StartParameter(), curve.EndParameter());

@@ -36,7 +36,4 @@ struct KnotJump {
 
 std::vector<KnotJump> MeasureKnotJumps(const std::vector<BSplineCurve>& curves);
 
-// k N from parameter derivatives d1, d2 (zero when d1 = 0).
-Eigen::Vector3d CurvatureVector(const Eigen::Vector3d& d1, const Eigen::Vector3d& d2);
-
 }  // namespace tpfit
