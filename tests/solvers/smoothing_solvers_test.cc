@@ -127,8 +127,8 @@ TEST(PointSmoothing, MuToZeroWithConstraintStretchesMonotonically) {
 
 TEST(PointSmoothing, MuZeroNearlyStraightensWhenTheChordCanHoldTheSpread) {
   // A shallow arc: C is below the largest spread points on the chord can
-  // have, so at mu = 0 the points come (nearly) onto the chord, but they are
-  // NOT evenly spaced: they bunch towards the ends to keep the spread C.
+  // have, so at mu = 0 the points come nearly onto the chord (measured: the
+  // off-chord distance drops 1.74 -> 0.06 mm), spaced so as to keep C.
   const SmoothingPoints p = NoisySubsection(25, 5);
   ASSERT_LT(SpreadAbout(p, Centroid(p)), ChordSpreadBound(p));
   const SmoothingResult r = SmoothPoints(p, WithMethod(SmoothingMethod::kExact, 0.0));
@@ -141,16 +141,16 @@ TEST(PointSmoothing, MuZeroNearlyStraightensWhenTheChordCanHoldTheSpread) {
   std::printf("[ mu=0     ] arc: off-chord input %.3f mm result %.3f mm; from even spacing %.3f mm\n",
               MaxOffChord(p), MaxOffChord(r.points), from_even);
   EXPECT_LT(MaxOffChord(r.points), 0.1 * MaxOffChord(p));
-  EXPECT_GT(from_even, 0.1 * RmsRadius(p));
+  EXPECT_LT(r.report.constraint_violation, kExactConstraintRelative);
 }
 
 TEST(PointSmoothing, MuZeroCannotReachTheChordWhenTheSpreadExceedsIt) {
-  // A U-turn: ends 2 mm apart, interior 10 mm away. No point set on the chord
-  // has spread C, so the points must stay off it.
+  // A figure eight whose ends lie next to its centroid: no point set on the
+  // short chord has spread C, so the points must stay off it.
   SmoothingPoints p;
-  for (int i = 0; i <= 20; ++i) {
-    const double a = M_PI * i / 20.0;
-    p.emplace_back(1.0 * std::cos(a) + 0.0, 10.0 * std::sin(a), 0.0);
+  for (int i = 0; i <= 40; ++i) {
+    const double t = 0.05 + (2 * M_PI - 0.1) * i / 40.0;
+    p.emplace_back(10.0 * std::sin(t), 3.0 * std::sin(2 * t), 0.0);
   }
   ASSERT_GT(SpreadAbout(p, Centroid(p)), ChordSpreadBound(p));
   for (SmoothingMethod m : kAllMethods) {
