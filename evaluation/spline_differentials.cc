@@ -109,6 +109,10 @@ std::vector<KnotJump> MeasureKnotJumps(const std::vector<BSplineCurve>& curves) 
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const BSplineCurve& curve = curves[c];
     const std::vector<double> breaks = curve.Breakpoints();
+    // Arc length at each breakpoint, from the span lengths (one pass).
+    const std::vector<double> span_lengths = SpanArcLengths(curve);
+    std::vector<double> s_break(breaks.size(), 0.0);
+    for (std::size_t b = 1; b < breaks.size(); ++b) s_break[b] = s_break[b - 1] + span_lengths[b - 1];
     if (c > 0) {
       Vector3d left[3], right[3];
       const BSplineCurve& prev = curves[c - 1];
@@ -132,13 +136,13 @@ std::vector<KnotJump> MeasureKnotJumps(const std::vector<BSplineCurve>& curves) 
       KnotJump j;
       j.curve = c;
       j.u = u;
-      j.s_mm = s_offset + ArcLength(curve, curve.StartParameter(), u);
+      j.s_mm = s_offset + s_break[b];
       j.second_derivative_jump_mm = (right[2] - left[2]).norm();
       j.curvature_vector_jump_per_mm =
           (CurvatureVector<double>(right[1], right[2]) - CurvatureVector<double>(left[1], left[2])).norm();
       jumps.push_back(j);
     }
-    s_offset += ArcLength(curve, curve.StartParameter(), curve.EndParameter());
+    s_offset += s_break.back();
   }
   return jumps;
 }

@@ -6,8 +6,27 @@
 #include <cmath>
 
 #include "geometry/arc_length.h"
+#include "geometry/gauss_legendre.h"
 
 namespace tpfit {
+namespace {
+
+// Gauss-Legendre points for one sampling step: a step lies inside one knot
+// span, where |C'| is smooth, so a fixed rule is accurate (and O(1), unlike a
+// whole-curve ArcLength call per step).
+constexpr int kStepQuadraturePoints = 16;
+
+double StepLength(const BSplineCurve& curve, double ua, double ub) {
+  return IntegrateGaussLegendre(
+      [&](double u) {
+        Eigen::Vector3d d[2];
+        curve.EvaluateDerivatives(u, 1, d);
+        return d[1].norm();
+      },
+      ua, ub, kStepQuadraturePoints);
+}
+
+}  // namespace
 
 SplineStations SampleSplineStations(const BSplineCurve& curve, int samples_per_span,
                                     double max_spacing_mm) {
@@ -34,7 +53,7 @@ SplineStations SampleSplineStations(const BSplineCurve& curve, int samples_per_s
       for (int k = 1; k <= steps; ++k) {
         const double ua = u0 + (u1 - u0) * (k - 1) / steps;
         const double ub = k == steps ? u1 : u0 + (u1 - u0) * k / steps;
-        const double ds = ArcLength(curve, ua, ub);
+        const double ds = StepLength(curve, ua, ub);
         s_steps[k] = s_steps[k - 1] + ds;
         longest = std::max(longest, ds);
       }

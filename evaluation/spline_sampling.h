@@ -3,7 +3,9 @@
 // length L_j gets n_j >= max(samples_per_span, ceil(L_j / max_spacing_mm))
 // equal parameter steps, n_j raised until no step is longer than
 // max_spacing_mm of arc; the stations are the span ends and the interior
-// steps, each span's start shared with the previous span's end.
+// steps, each span's start shared with the previous span's end. Step
+// lengths use a 16-point Gauss-Legendre rule; each span end gets the span's
+// adaptive arc length (SpanArcLengths), so totals are exact.
 
 #include <cstddef>
 #include <vector>
