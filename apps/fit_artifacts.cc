@@ -19,27 +19,26 @@ Status WriteFitArtifacts(const Program& program, const ToolPathFitResult& fit,
   eval_options.tolerance_mm = options.tolerance_mm;
   const MachineLimits limits;
 
-  // Input: every G1 run, with the pipeline's hard breaks as corners.
-  std::vector<std::vector<std::size_t>> corners(toolpath.runs.size());
+  // Input and output are evaluated on the same runs: the replaced ones (runs
+  // passed through unchanged are the same before and after). Run k of both
+  // evaluations is the k-th replaced run.
+  ToolPath replaced;
+  replaced.source_name = toolpath.source_name;
   std::vector<SplinePiece> pieces;
   std::vector<SourceBlockRange> sources;
   for (std::size_t r = 0; r < fit.runs.size(); ++r) {
     if (!report->run_replaced[r]) continue;
     for (const FittedPiece& p : fit.runs[r].pieces) {
-      pieces.push_back({p.curve, p.feed_mm_per_min, r});
+      pieces.push_back({p.curve, p.feed_mm_per_min, replaced.runs.size()});
       sources.push_back({toolpath.runs[r].first_block, toolpath.runs[r].last_block});
     }
+    replaced.runs.push_back(toolpath.runs[r]);
   }
-  std::cerr << "tpfit fit: evaluating input and output\n";
-  const PathEvaluation before = EvaluateToolPath(toolpath, eval_options, limits, &corners);
-  // The output evaluation covers the cubic pieces (polyline pieces are
-  // the input's own G1 moves and are judged in the input evaluation).
-  std::vector<SplinePiece> cubic;
-  for (const SplinePiece& p : pieces) {
-    if (p.curve.degree == 3) cubic.push_back(p);
-  }
+  std::cerr << "tpfit fit: evaluating input and output (" << replaced.runs.size()
+            << " fitted runs)\n";
+  const PathEvaluation before = EvaluateToolPath(replaced, eval_options, limits);
   const PathEvaluation after =
-      EvaluateSplinePath(cubic, eval_options, limits, toolpath.source_name);
+      EvaluateSplinePath(pieces, eval_options, limits, toolpath.source_name);
   if (Status s = WriteEvaluationOutputs(before, directory + "/input"); !s.ok()) return s;
   if (Status s = WriteEvaluationOutputs(after, directory + "/output"); !s.ok()) return s;
   report->input_evaluation_json = EvaluationSummaryJson(before);

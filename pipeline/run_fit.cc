@@ -117,6 +117,8 @@ SpanFitResult FitSpan(const G1Run& run, const RunPlan& plan, std::size_t span_in
       case SubsectionFitPath::kDirect:
         ++out.stats.cubic_subsections;
         ++out.stats.direct_fallbacks;
+        out.notes.push_back("points " + std::to_string(piece.first_point) + "-" +
+                            std::to_string(piece.last_point) + " fitted directly: " + fit.message);
         break;
       case SubsectionFitPath::kPolyline:
         ++out.stats.polyline_subsections;
