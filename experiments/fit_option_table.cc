@@ -79,9 +79,12 @@ std::vector<FitOptionBinding> MakeBindings() {
                      FIELD(tolerance_mm)));
   t.push_back(Double("chord_share", 0.01, 0.9, "share of the tolerance for output chords",
                      FIELD(chord_share)));
-  t.push_back(Double("sample_fit_share", 0.05, 1.0,
-                     "share of the fit tolerance the C2 fit of the samples aims at",
-                     FIELD(sample_fit_share)));
+  t.push_back(Double("smoothing_share", 0.01, 0.9,
+                     "share of the fit tolerance point smoothing may move a point",
+                     FIELD(smoothing_share)));
+  t.push_back(Double("prefit.tolerance_share", 0.01, 0.9,
+                     "share of the fit tolerance B-Spline0 may leave the smoothed points",
+                     FIELD(prefit.tolerance_share)));
   {
     FitOptionBinding b;
     b.spec = {"fitter", OptionType::kString, 0, 0, {"ceres", "occ-bsc", "occ-p2b", "occ-var"},

@@ -4,6 +4,23 @@
 
 namespace tpfit {
 
+ControlPointFitOptions DefaultPipelineFitOptions() {
+  ControlPointFitOptions o;
+  o.stretch_weight = 0.0;
+  o.bend_weight = 0.1;
+  o.torsion_weight = 0.0;
+  return o;
+}
+
+CeresCurveFitterOptions DefaultC2FitOptions() {
+  CeresCurveFitterOptions o;
+  o.fit = DefaultPipelineFitOptions();
+  o.scale_energy_weights = true;
+  // Knots go where points are out of tolerance, one per offending span.
+  o.insertion = KnotInsertion::kWorstPoint;
+  return o;
+}
+
 bool FitPipelineOptions::IsValid(std::string* why) const {
   auto fail = [why](const std::string& w) {
     if (why != nullptr) *why = w;
@@ -13,8 +30,13 @@ bool FitPipelineOptions::IsValid(std::string* why) const {
     return fail("tolerance_mm must be a positive number");
   }
   if (!(chord_share > 0.0 && chord_share < 1.0)) return fail("chord_share must be in (0, 1)");
-  if (!(sample_fit_share > 0.0 && sample_fit_share <= 1.0)) {
-    return fail("sample_fit_share must be in (0, 1]");
+  if (!(smoothing_share > 0.0 && smoothing_share <= 1.0)) {
+    return fail("smoothing_share must be in (0, 1]");
+  }
+  if (!(prefit.tolerance_share > 0.0) || smoothing_share + prefit.tolerance_share >= 0.95 ||
+      prefit.max_refinements < 0) {
+    return fail("smoothing_share + prefit.tolerance_share must stay below 0.95 (the C2 fit "
+                "needs a share), prefit.max_refinements >= 0");
   }
   if (!(prefit.control_points_per_point > 0.0 && prefit.control_points_per_point <= 1.0)) {
     return fail("prefit.control_points_per_point must be in (0, 1]");

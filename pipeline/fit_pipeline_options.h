@@ -13,12 +13,23 @@
 
 namespace tpfit {
 
+// Energy weights of the pipeline's fits are dimensionless (see
+// solvers/energy_weight_scaling.h): w = 1 lets the energy of a unit-shaped
+// piece cost as much as one tolerance of deviation.
+ControlPointFitOptions DefaultPipelineFitOptions();
+CeresCurveFitterOptions DefaultC2FitOptions();
+
 struct PrefitOptions {
-  bool enabled = true;  // false: re-sample the smoothed points' polyline instead
-  // Control points of the C1 pre-fit per data point (dimensionless); at
-  // least 4 control points. Interior knots are double (C1 at breakpoints).
+  bool enabled = true;  // false: the C2 fit takes the smoothed points directly
+  // Control points of the C1 pre-fit per data point (dimensionless) in the
+  // first attempt; at least 4. Interior knots are double (C1 at breakpoints).
   double control_points_per_point = 0.5;
-  ControlPointFitOptions fit;  // energy weights etc. of the pre-fit
+  // B-Spline0 must stay within this share of the fit tolerance of the
+  // smoothed points; the control points are doubled until it does (at most
+  // max_refinements times), else the smoothed points are used as samples.
+  double tolerance_share = 0.2;
+  int max_refinements = 2;
+  ControlPointFitOptions fit = DefaultPipelineFitOptions();  // dimensionless weights
 };
 
 // Re-sampling on B-Spline0 by chord-deviation area: a curve piece of arc
@@ -39,11 +50,13 @@ struct FitPipelineOptions {
   // Share of the tolerance given to the fine-G1 output's chord error (the
   // "g1" dialect); the curves themselves must meet (1 - share) * tolerance.
   double chord_share = 0.2;
-  // The C2 fit of the re-sampled points aims at this share of the fit
-  // tolerance, leaving room for the distance between smoothed and original
-  // points; the original points are always checked against the full fit
-  // tolerance afterwards.
-  double sample_fit_share = 0.5;
+  // The fit tolerance is budgeted over the stages: point smoothing may move
+  // a point by at most smoothing_share of it (a subsection whose smoothed
+  // points move farther has its displacements scaled down to that, and is
+  // counted), B-Spline0 may leave the smoothed points by
+  // prefit.tolerance_share, and the C2 fit of the samples gets the rest.
+  // The original points are checked against the full fit tolerance after.
+  double smoothing_share = 0.3;
 
   PreprocessOptions preprocess;
   PrefitOptions prefit;
@@ -51,7 +64,7 @@ struct FitPipelineOptions {
   // The C2 stage: "ceres" (CeresCurveFitter with c2_fit) or an OCC baseline
   // ("occ-bsc", "occ-p2b", "occ-var").
   std::string fitter = "ceres";
-  CeresCurveFitterOptions c2_fit;
+  CeresCurveFitterOptions c2_fit = DefaultC2FitOptions();  // dimensionless weights
   bool blend_enabled = true;
   BlendOptions blend;
 

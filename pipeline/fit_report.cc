@@ -24,6 +24,7 @@ void WriteStats(const RunFitStats& s, JsonWriter* w) {
   w->Field("hbps", s.hbps).Field("subsections", s.subsections);
   w->Field("cubic_subsections", s.cubic_subsections).Field("direct_fallbacks", s.direct_fallbacks);
   w->Field("polyline_subsections", s.polyline_subsections);
+  w->Field("smoothing_scaled", s.smoothing_scaled);
   w->Field("soft_breaks", s.soft_breaks).Field("blends", s.blends);
   w->Field("blend_failures", s.blend_failures).Field("control_points", s.control_points);
   w->Field("max_g2_position_gap_mm", s.max_g2_position_gap_mm);

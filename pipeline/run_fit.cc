@@ -44,6 +44,7 @@ void AccumulateStats(const RunFitStats& s, RunFitStats* total) {
   total->cubic_subsections += s.cubic_subsections;
   total->direct_fallbacks += s.direct_fallbacks;
   total->polyline_subsections += s.polyline_subsections;
+  total->smoothing_scaled += s.smoothing_scaled;
   total->soft_breaks += s.soft_breaks;
   total->blends += s.blends;
   total->blend_failures += s.blend_failures;
@@ -103,6 +104,7 @@ SpanFitResult FitSpan(const G1Run& run, const RunPlan& plan, std::size_t span_in
       input.end_tangent = tangents[k];
     }
     const SubsectionFitResult fit = FitSubsection(options, c2_fitter, input);
+    if (fit.smoothing_scaled) ++out.stats.smoothing_scaled;
     FittedPiece piece;
     piece.kind = fit.path == SubsectionFitPath::kPolyline ? FittedPiece::Kind::kPolyline
                                                           : FittedPiece::Kind::kSubsection;

@@ -36,6 +36,7 @@ struct RunFitStats {
   std::size_t cubic_subsections = 0;  // fitted (smoothed or direct)
   std::size_t direct_fallbacks = 0;
   std::size_t polyline_subsections = 0;
+  std::size_t smoothing_scaled = 0;  // subsections whose smoothing was scaled back
   std::size_t soft_breaks = 0;
   std::size_t blends = 0;            // soft breaks blended G2
   std::size_t blend_failures = 0;    // soft breaks left G1 (reported)

@@ -7,20 +7,20 @@
 #include "geometry/polyline.h"
 #include "pipeline/resample.h"
 #include "solvers/control_point_fit.h"
+#include "solvers/energy_weight_scaling.h"
 #include "solvers/knot_vector.h"
 
 namespace tpfit {
 namespace {
 
 // B-Spline0: a C1 cubic (double interior knots) through the smoothed points,
-// ends fixed, the soft-break tangents imposed.
-std::optional<BSplineCurve> Prefit(const PrefitOptions& options, const SubsectionFitInput& input) {
-  const std::vector<Eigen::Vector3d>& data = input.smoothed;
-  const int n = static_cast<int>(data.size());
+// ends fixed, the soft-break tangents imposed, with `target` control points.
+std::optional<BSplineCurve> Prefit(const PrefitOptions& options, const SubsectionFitInput& input,
+                                   const std::vector<Eigen::Vector3d>& data, int target,
+                                   double tolerance_mm) {
   // UniformCubicKnots(m) has m - 4 interior knots; doubling them gives
   // 2m - 4 control points.
-  const int target = std::max(4, static_cast<int>(std::lround(n * options.control_points_per_point)));
-  const int m = std::max(4, (target + 4) / 2);
+  const int m = std::max(4, (std::max(4, target) + 4) / 2);
   ControlPointFitInput fit;
   fit.points = data;
   fit.parameters = ChordLengthParameters(data);
@@ -28,14 +28,38 @@ std::optional<BSplineCurve> Prefit(const PrefitOptions& options, const Subsectio
   fit.double_interior_knots = true;
   fit.start_tangent = input.start_tangent;
   fit.end_tangent = input.end_tangent;
-  const ControlPointFitOutput out = FitControlPoints(options.fit, fit);
+  const double length = CumulativeChordLength(data).back();
+  const ControlPointFitOutput out =
+      FitControlPoints(WithScaledEnergyWeights(options.fit, tolerance_mm, length), fit);
   if (!out.usable) return std::nullopt;
   return out.curve;
 }
 
+// The smoothed points with every displacement from the original scaled by
+// one factor so that none exceeds `limit_mm` (ends do not move).
+std::vector<Eigen::Vector3d> LimitDisplacement(const SubsectionFitInput& input, double limit_mm,
+                                               bool* scaled) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < input.original.size(); ++i) {
+    worst = std::max(worst, (input.smoothed[i] - input.original[i]).norm());
+  }
+  *scaled = worst > limit_mm;
+  if (!*scaled) return input.smoothed;
+  const double f = limit_mm / worst;
+  std::vector<Eigen::Vector3d> out(input.original.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = input.original[i] + f * (input.smoothed[i] - input.original[i]);
+  }
+  return out;
+}
+
+// A cubic with at least as many control points as the subsection has points
+// compresses nothing and tends to wiggle between them; the polyline fallback
+// is then the better output, so that is the cap.
 FitRequest MakeRequest(const std::vector<Eigen::Vector3d>& points, double tolerance_mm,
                        const SubsectionFitInput& input) {
   FitRequest r;
+  r.max_control_points = std::max(4, static_cast<int>(input.original.size()) - 1);
   r.points = points;
   r.tolerance_mm = tolerance_mm;
   r.start_tangent = input.start_tangent;
@@ -86,16 +110,28 @@ SubsectionFitResult FitSubsection(const FitPipelineOptions& options, const Curve
   SubsectionFitResult result;
   const int n = static_cast<int>(input.original.size());
   if (n >= 3) {
-    // The paper's path: smoothed points -> B-Spline0 -> samples -> B-Spline1.
-    std::vector<Eigen::Vector3d> samples = input.smoothed;
-    std::optional<BSplineCurve> prefit;
-    if (options.prefit.enabled && n >= 4) prefit = Prefit(options.prefit, input);
-    if (prefit) {
-      samples = ResampleByChordDeviation(*prefit, ResampleCount(n, options.resample),
-                                         options.resample);
+    // The paper's path: smoothed points -> B-Spline0 -> samples -> B-Spline1,
+    // each stage within its share of the tolerance.
+    const std::vector<Eigen::Vector3d> smoothed = LimitDisplacement(
+        input, options.smoothing_share * tolerance, &result.smoothing_scaled);
+    std::vector<Eigen::Vector3d> samples = smoothed;
+    double used_share = options.smoothing_share;
+    if (options.prefit.enabled && n >= 4) {
+      int target = static_cast<int>(std::lround(n * options.prefit.control_points_per_point));
+      for (int attempt = 0; attempt <= options.prefit.max_refinements; ++attempt, target *= 2) {
+        const std::optional<BSplineCurve> b0 =
+            Prefit(options.prefit, input, smoothed, std::min(target, n), tolerance);
+        if (b0 && MaxDeviation(*b0, smoothed) <= options.prefit.tolerance_share * tolerance) {
+          samples = ResampleByChordDeviation(*b0, ResampleCount(n, options.resample),
+                                             options.resample);
+          used_share += options.prefit.tolerance_share;
+          break;
+        }
+        if (target >= n) break;
+      }
     }
     const FitResult c2 =
-        c2_fitter.Fit(MakeRequest(samples, tolerance * options.sample_fit_share, input));
+        c2_fitter.Fit(MakeRequest(samples, tolerance * (1.0 - used_share), input));
     if (c2.usable && IsCubicCurve(c2.curve)) {
       const double deviation = MaxDeviation(c2.curve, input.original);
       if (deviation <= tolerance) {

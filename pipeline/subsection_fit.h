@@ -37,6 +37,7 @@ struct SubsectionFitResult {
   BSplineCurve curve;             // cubic, or degree 1 for kPolyline
   double max_deviation_mm = 0.0;  // original points to curve, independent check
   int num_samples = 0;            // re-sampled points (kSmoothedResampled)
+  bool smoothing_scaled = false;  // smoothing moved points too far and was scaled back
   std::string message;            // why a fallback was taken
 };
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "geometry/bspline_kernel.h"
+#include "solvers/energy_weight_scaling.h"
 #include "solvers/foot_point_parameters.h"
 #include "solvers/knot_vector.h"
 
@@ -113,8 +114,16 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
   const std::vector<double> chord_parameters = input.parameters;
   int num_cp = options_.initial_control_points;
   input.knots = GlobalKnots(options_.knot_strategy, chord_parameters, num_cp);
+  ControlPointFitOptions fit_options = options_.fit;
+  if (options_.scale_energy_weights) {
+    double length = 0.0;
+    for (std::size_t i = 1; i < input.points.size(); ++i) {
+      length += (input.points[i] - input.points[i - 1]).norm();
+    }
+    fit_options = WithScaledEnergyWeights(options_.fit, request.tolerance_mm, length);
+  }
   for (int round = 1;; ++round) {
-    ControlPointFitOutput fit = FitControlPoints(options_.fit, input);
+    ControlPointFitOutput fit = FitControlPoints(fit_options, input);
     result.iterations = round;
     result.curve = fit.curve;
     result.reported_max_error_mm = fit.max_residual_mm;
@@ -140,7 +149,10 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
       next = GlobalKnots(options_.knot_strategy, chord_parameters, grown);
     }
     const int next_cp = static_cast<int>(next.size()) - kDegree - 1;
-    if (next_cp > options_.max_control_points || next_cp <= num_cp) {
+    const int cap = request.max_control_points > 0
+                        ? std::min(request.max_control_points, options_.max_control_points)
+                        : options_.max_control_points;
+    if (next_cp > cap || next_cp <= num_cp) {
       result.message = Describe(next_cp <= num_cp ? "no knot could be inserted"
                                                   : "max_control_points cap hit",
                                 round, num_cp, fit.max_residual_mm, request.tolerance_mm);

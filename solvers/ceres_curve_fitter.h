@@ -37,6 +37,10 @@ struct CeresCurveFitterOptions {
   // In kWorstPoint mode a worst point closer than this fraction of its span's
   // length to a span end falls back to the midpoint (keeps spans well shaped).
   double min_insertion_span_fraction = 0.1;
+  // Read fit.{stretch,bend,torsion}_weight as dimensionless and scale them
+  // by tolerance^2 / L^(2k) per request (solvers/energy_weight_scaling.h),
+  // L the chord length of the request's points. Off: raw weights.
+  bool scale_energy_weights = false;
 
   bool IsValid(std::string* why) const;
 };

@@ -25,6 +25,9 @@ struct FitRequest {
   // Unit tangent directions to impose at the ends, if any.
   std::optional<Eigen::Vector3d> start_tangent;
   std::optional<Eigen::Vector3d> end_tangent;
+  // Most control points the caller accepts (0: the fitter's own cap). A
+  // fitter that needs more reports the fit as not usable.
+  int max_control_points = 0;
 };
 
 struct FitResult {

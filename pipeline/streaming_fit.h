@@ -1,0 +1,58 @@
+#pragma once
+// Fit, output and certificate of a whole program in bounded windows of G1
+// runs: runs are taken in path order until a window holds window_points
+// G1 points (a run is never split), the window is fitted in parallel
+// (FitToolPath), each of its runs is turned into dialect lines and checked
+// against the tolerance (BuildRunOutput), and only the lines and the checks
+// are kept: the plans, span results, pieces and output geometry of a window
+// are released before the next one starts. The result does not depend on
+// the window size (runs are independent; tested).
+//
+// What stays in memory for the whole program: the Program (its text and
+// blocks) and the replacement lines of every run, which the writer needs.
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "base/status.h"
+#include "evaluation/tolerance_check.h"
+#include "io/dialects/spline_dialect.h"
+#include "io/gcode_writer.h"
+#include "io/program.h"
+#include "pipeline/fit_pipeline_options.h"
+#include "pipeline/run_fit.h"
+
+namespace tpfit {
+
+struct WindowedFitOptions {
+  // G1 points (moves + 1 per run) after which a window is closed; a run
+  // longer than this is a window of its own. 0: one window for everything.
+  std::size_t window_points = 50000;
+  // Runs with fewer G1 moves than this pass through unchanged (count).
+  int min_run_moves = 3;
+  bool IsValid(std::string* why) const;
+};
+
+struct WindowedFitResult {
+  RunLineReplacements replacements;   // replaced runs only
+  std::vector<bool> run_replaced;     // per run of the program
+  std::vector<ToleranceCheck> run_checks;  // per run (empty check if not replaced)
+  ToleranceCheck total_check;         // over every replaced run
+  RunFitStats totals;
+  std::vector<std::string> notes;     // "run R: ..." fallbacks and failures
+  std::size_t windows = 0;
+  std::size_t output_lines = 0;
+  double seconds = 0.0;               // wall time
+};
+
+// `options` and `windowed` must be valid (CHECKed). Errors come from the
+// dialect writer.
+[[nodiscard]] Status FitProgramInWindows(const Program& program,
+                                         const FitPipelineOptions& options,
+                                         const SplineDialectOptions& dialect,
+                                         const WindowedFitOptions& windowed,
+                                         WindowedFitResult* result);
+
+}  // namespace tpfit

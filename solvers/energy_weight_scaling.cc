@@ -1,0 +1,17 @@
+#include "solvers/energy_weight_scaling.h"
+
+namespace tpfit {
+
+ControlPointFitOptions WithScaledEnergyWeights(const ControlPointFitOptions& options,
+                                               double tolerance_mm, double length_mm) {
+  ControlPointFitOptions scaled = options;
+  if (!(length_mm > 0.0)) return scaled;
+  const double t2 = tolerance_mm * tolerance_mm;
+  const double l2 = length_mm * length_mm;
+  scaled.stretch_weight = options.stretch_weight * t2 / l2;
+  scaled.bend_weight = options.bend_weight * t2 / (l2 * l2);
+  scaled.torsion_weight = options.torsion_weight * t2 / (l2 * l2 * l2);
+  return scaled;
+}
+
+}  // namespace tpfit
