@@ -139,8 +139,31 @@ Status AxisValues(const YAML::Node& node, const std::string& key, const OptionSc
         std::holds_alternative<std::int64_t>(v)) {
       v = static_cast<double>(std::get<std::int64_t>(v));
     }
+    // A range over an integer option yields whole doubles: they are the ints.
+    if (spec != nullptr && spec->type == OptionType::kInt && std::holds_alternative<double>(v) &&
+        std::get<double>(v) == std::round(std::get<double>(v)) &&
+        std::abs(std::get<double>(v)) < 9e15) {
+      v = static_cast<std::int64_t>(std::llround(std::get<double>(v)));
+    }
     std::string why;
     if (!schema.Check(key, v, &why)) return err.At(node, why);
+  }
+  return Status::Ok();
+}
+
+// The params map of a dataset: every key in `allowed`, every value finite.
+Status ParseParams(const YAML::Node& node, const std::vector<std::string>& allowed,
+                   const std::string& owner, const ConfigErrors& err, DatasetSpec* d) {
+  if (!node) return Status::Ok();
+  if (!node.IsMap()) return err.At(node, "params must be a map");
+  for (const auto& kv : node) {
+    const std::string k = kv.first.Scalar();
+    if (!Contains(allowed, k)) return err.At(kv.first, "unknown parameter '" + k + "' of " + owner);
+    double v;
+    if (!YAML::convert<double>::decode(kv.second, v) || !std::isfinite(v)) {
+      return err.At(kv.second, "parameter '" + k + "' must be a finite number");
+    }
+    d->params[k] = v;
   }
   return Status::Ok();
 }
@@ -166,6 +189,10 @@ Status ParseDataset(const YAML::Node& node, const ConfigVocabulary& vocab,
     }
     d->file = p.lexically_normal().string();
     d->name = p.stem().string();
+    if (Status s = ParseParams(node["params"], vocab.file_params, "a file dataset", err, d);
+        !s.ok()) {
+      return s;
+    }
   } else {
     d->generator = node["generator"].Scalar();
     const auto g = std::find_if(vocab.generators.begin(), vocab.generators.end(),
@@ -173,19 +200,9 @@ Status ParseDataset(const YAML::Node& node, const ConfigVocabulary& vocab,
     if (g == vocab.generators.end()) {
       return err.At(node["generator"], "unknown generator '" + d->generator + "'");
     }
-    if (node["params"]) {
-      if (!node["params"].IsMap()) return err.At(node["params"], "params must be a map");
-      for (const auto& kv : node["params"]) {
-        const std::string k = kv.first.Scalar();
-        if (!Contains(g->params, k)) {
-          return err.At(kv.first, "unknown parameter '" + k + "' of generator " + g->name);
-        }
-        double v;
-        if (!YAML::convert<double>::decode(kv.second, v) || !std::isfinite(v)) {
-          return err.At(kv.second, "parameter '" + k + "' must be a finite number");
-        }
-        d->params[k] = v;
-      }
+    if (Status s = ParseParams(node["params"], g->params, "generator " + g->name, err, d);
+        !s.ok()) {
+      return s;
     }
     d->name = d->generator;
   }

@@ -49,6 +49,8 @@ struct ExperimentConfig {
 struct ConfigVocabulary {
   const OptionSchema* options = nullptr;
   std::vector<GeneratorSpec> generators;
+  // Parameters a file dataset may set (e.g. slicing: first_run, max_moves).
+  std::vector<std::string> file_params;
   std::vector<std::string> stages;
   std::vector<std::string> figures;
 };

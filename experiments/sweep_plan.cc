@@ -26,6 +26,11 @@ std::string EffectiveConfigJson(const ExperimentConfig& config, const DatasetSpe
   w.Field("name", dataset.name);
   if (!dataset.file.empty()) {
     w.Field("file", dataset.file);
+    if (!dataset.params.empty()) {  // slicing; absent keeps older hashes
+      w.Key("params").BeginObject();
+      for (const auto& [k, v] : dataset.params) w.Field(k, v);
+      w.EndObject();
+    }
   } else {
     w.Field("generator", dataset.generator);
     w.Field("seed", static_cast<std::int64_t>(dataset.seed));

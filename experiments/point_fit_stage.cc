@@ -1,0 +1,110 @@
+// Stage "fit": the whole pipeline on every G1 run of the data set, the g1
+// output certified against every input point, and the evaluation of input
+// and output on the fitted runs (like `tpfit fit`).
+#include <chrono>
+
+#include "evaluation/evaluation_writer.h"
+#include "evaluation/path_evaluation.h"
+#include "experiments/point_stages.h"
+#include "pipeline/fit_output.h"
+#include "pipeline/fit_toolpath.h"
+
+namespace tpfit {
+namespace {
+
+// Runs with fewer moves pass through unchanged (as `tpfit fit` by default).
+constexpr std::size_t kMinRunMoves = 3;
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
+  const Program& program = *context.program;
+  const ToolPath& toolpath = program.toolpath;
+  const FitPipelineOptions& options = context.options;
+  const auto t0 = std::chrono::steady_clock::now();
+  const ToolPathFitResult fit = FitToolPath(toolpath, options);
+  const double fit_s = Seconds(t0);
+
+  const int decimals =
+      context.output_decimals_mm + (program.units == LengthUnits::kInch ? 2 : 0);
+  SplineDialectOptions dialect;
+  if (Status s = MakeDialectOptions(program, options, SplineDialect::kG1, decimals, &dialect);
+      !s.ok()) {
+    return s;
+  }
+  ToleranceCheck total{options.tolerance_mm};
+  ToolPath replaced;
+  replaced.source_name = toolpath.source_name;
+  std::vector<SplinePiece> pieces;
+  std::size_t output_lines = 0;
+  for (std::size_t r = 0; r < toolpath.runs.size(); ++r) {
+    bool any_cubic = false;
+    for (const FittedPiece& p : fit.runs[r].pieces) any_cubic |= p.curve.degree == 3;
+    if (!any_cubic || toolpath.runs[r].num_moves() < kMinRunMoves) continue;
+    RunOutput out;
+    if (Status s = BuildRunOutput(program, r, fit.runs[r], options, dialect, &out); !s.ok()) {
+      return s;
+    }
+    MergeToleranceCheck(out.check, &total);
+    output_lines += out.lines.size();
+    for (const FittedPiece& p : fit.runs[r].pieces) {
+      pieces.push_back({p.curve, p.feed_mm_per_min, replaced.runs.size()});
+    }
+    replaced.runs.push_back(toolpath.runs[r]);
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  EvaluationOptions eval_options;
+  eval_options.tolerance_mm = options.tolerance_mm;
+  const MachineLimits limits;
+  const PathEvaluation before = EvaluateToolPath(replaced, eval_options, limits);
+  const PathEvaluation after = EvaluateSplinePath(pieces, eval_options, limits,
+                                                  toolpath.source_name);
+  const double eval_s = Seconds(t1);
+
+  const RunFitStats& st = fit.totals;
+  const double points = static_cast<double>(st.input_points);
+  metrics->values = {
+      {"input_points", points},
+      {"fitted_runs", static_cast<double>(replaced.runs.size())},
+      {"control_points", static_cast<double>(st.control_points)},
+      {"control_points_per_point", points > 0 ? st.control_points / points : 0.0},
+      {"output_lines", static_cast<double>(output_lines)},
+      {"max_deviation_mm", total.max_deviation_mm},
+      {"mean_deviation_mm", total.mean_deviation_mm},
+      {"violations", static_cast<double>(total.violations)},
+      {"integral_abs_dkds_in", before.total.integral_abs_dkds_per_mm},
+      {"integral_abs_dkds", after.total.integral_abs_dkds_per_mm},
+      {"dkds_sign_changes_in", static_cast<double>(before.total.dkds_sign_changes)},
+      {"dkds_sign_changes", static_cast<double>(after.total.dkds_sign_changes)},
+      {"max_curvature_in_per_mm", before.total.max_curvature_per_mm},
+      {"max_curvature_per_mm", after.total.max_curvature_per_mm},
+      {"cycle_time_in_s", before.total.cycle_time_s},
+      {"cycle_time_out_s", after.total.cycle_time_s},
+      {"hbps", static_cast<double>(st.hbps)},
+      {"subsections", static_cast<double>(st.subsections)},
+      {"blends", static_cast<double>(st.blends)},
+      {"blend_failures", static_cast<double>(st.blend_failures)},
+      {"polyline_subsections", static_cast<double>(st.polyline_subsections)},
+      {"direct_fallbacks", static_cast<double>(st.direct_fallbacks)},
+  };
+  std::size_t notes = 0;
+  for (const RunFitResult& r : fit.runs) notes += r.notes.size();
+  metrics->values.push_back({"notes", static_cast<double>(notes)});
+  metrics->timings_s = {{"fit", fit_s}, {"evaluation", eval_s}};
+
+  if (context.write_artifacts) {
+    if (Status s = WriteEvaluationOutputs(before, context.artifact_dir + "/input"); !s.ok()) {
+      return s;
+    }
+    if (Status s = WriteEvaluationOutputs(after, context.artifact_dir + "/output"); !s.ok()) {
+      return s;
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace tpfit
