@@ -92,7 +92,10 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
       {"direct_fallbacks", static_cast<double>(st.direct_fallbacks)},
   };
   std::size_t notes = 0;
-  for (const RunFitResult& r : fit.runs) notes += r.notes.size();
+  for (const RunFitResult& r : fit.runs) {
+    if (notes == 0 && !r.notes.empty()) metrics->labels.push_back({"first_note", r.notes.front()});
+    notes += r.notes.size();
+  }
   metrics->values.push_back({"notes", static_cast<double>(notes)});
   metrics->timings_s = {{"fit", fit_s}, {"evaluation", eval_s}};
 

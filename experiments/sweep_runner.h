@@ -5,6 +5,7 @@
 // skipped, so an interrupted sweep resumes where it stopped.
 
 #include <functional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,8 +52,10 @@ struct SweepSummary {
 // Reads the point files under each <dir>/points/, de-duplicates by hash,
 // orders rows by plan index and writes <out_dir>/table.csv, table.md and
 // timing.csv. Used after a run and by `tpfit merge` on shard outputs alike, so
-// both give the same table.
+// both give the same table. With `only_hashes`, other point files (left
+// over from an edited config in the same folder) are ignored.
 [[nodiscard]] Status WriteSweepTables(const std::vector<std::string>& point_dirs,
-                                      const std::string& out_dir, std::size_t* rows);
+                                      const std::string& out_dir, std::size_t* rows,
+                                      const std::set<std::string>* only_hashes = nullptr);
 
 }  // namespace tpfit

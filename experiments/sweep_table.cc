@@ -86,7 +86,7 @@ std::string Cell(const std::vector<std::pair<std::string, std::string>>& cells,
 }  // namespace
 
 Status WriteSweepTables(const std::vector<std::string>& point_dirs, const std::string& out_dir,
-                        std::size_t* num_rows) {
+                        std::size_t* num_rows, const std::set<std::string>* only_hashes) {
   std::map<std::string, Row> by_hash;
   for (const std::string& dir : point_dirs) {
     const std::filesystem::path points = std::filesystem::path(dir) / "points";
@@ -97,6 +97,9 @@ Status WriteSweepTables(const std::vector<std::string>& point_dirs, const std::s
     for (const auto& entry : std::filesystem::directory_iterator(points)) {
       if (entry.path().extension() != ".json") continue;
       Row row;
+      if (only_hashes != nullptr && only_hashes->count(entry.path().stem().string()) == 0) {
+        continue;
+      }
       if (Status s = ReadRow(entry.path().string(), &row); !s.ok()) return s;
       by_hash[row.hash] = row;
     }

@@ -1,0 +1,229 @@
+#!/usr/bin/env python3
+"""Figures of `tpfit sweep` / `tpfit merge` (paper Figs 3/8, 4, 5, 9/10 and
+the trade-off front of a parameter sweep).
+
+usage: plot_sweep.py OUT_DIR
+
+Reads OUT_DIR/sweep.json (stage, swept keys, figures), OUT_DIR/table.csv
+(one row a point) and the point artifacts under OUT_DIR/points/<hash>/
+written by the C++ side, and writes OUT_DIR/figures/<figure>.png and .svg:
+  hbp          tool path in XY with hard breaks by source and soft breaks
+  smoothing    original vs smoothed points, one curve a point, + displacement
+  fit_overlay  input points and fitted path, one panel a point
+  curvature    scripts/plot_fit.py on each point (curvature_<index>.*)
+  tradeoff     control points vs integral |dk/ds| and vs cycle time, Pareto
+               points (smaller is better on both) marked
+"""
+import csv
+import json
+import os
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HBP_STYLE = {
+    "run_end": ("k", "s"),
+    "feed_change": ("tab:purple", "D"),
+    "absolute": ("tab:red", "o"),
+    "long_line": ("tab:orange", "."),
+    "long_or_uneven": ("tab:brown", "^"),
+    "compound": ("tab:green", "v"),
+}
+MAX_PANELS = 6
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def save(fig, out_dir, stem):
+    os.makedirs(os.path.join(out_dir, "figures"), exist_ok=True)
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out_dir, "figures", f"{stem}.{ext}"), dpi=110)
+    plt.close(fig)
+
+
+def label(row, axes):
+    parts = [f"{k}={row[k]}" for k in axes if k in row]
+    return ", ".join(parts) if parts else row["dataset"]
+
+
+def artifact(out_dir, row, *names):
+    return os.path.join(out_dir, "points", row["hash"], *names)
+
+
+def panels(n):
+    cols = min(n, 3)
+    rows = (n + cols - 1) // cols
+    fig, axs = plt.subplots(rows, cols, figsize=(5.2 * cols, 4.4 * rows), squeeze=False)
+    for ax in axs.flat[n:]:
+        ax.set_visible(False)
+    return fig, list(axs.flat)
+
+
+def plot_hbp(out_dir, rows, axes):
+    rows = [r for r in rows if os.path.exists(artifact(out_dir, r, "hbp.csv"))][:MAX_PANELS]
+    if not rows:
+        return
+    fig, axs = panels(len(rows))
+    for ax, row in zip(axs, rows):
+        pts = read_csv(artifact(out_dir, row, "hbp.csv"))
+        by_run = {}
+        for p in pts:
+            by_run.setdefault(p["run"], []).append(p)
+        for run in by_run.values():
+            ax.plot([float(p["x_mm"]) for p in run], [float(p["y_mm"]) for p in run], "-",
+                    color="0.65", lw=0.5)
+        for source, (color, marker) in HBP_STYLE.items():
+            sel = [p for p in pts if p["hbp_source"] == source]
+            if sel:
+                ax.scatter([float(p["x_mm"]) for p in sel], [float(p["y_mm"]) for p in sel],
+                           s=14, c=color, marker=marker, label=f"HBP {source} ({len(sel)})",
+                           zorder=3)
+        soft = [p for p in pts if p["soft_break"] == "1"]
+        if soft:
+            ax.scatter([float(p["x_mm"]) for p in soft], [float(p["y_mm"]) for p in soft], s=10,
+                       facecolors="none", edgecolors="tab:blue", label=f"soft break ({len(soft)})",
+                       zorder=2)
+        ax.set_aspect("equal")
+        ax.set_title(f"{row['dataset']}: {label(row, axes)}", fontsize=8)
+        ax.set_xlabel("x (mm)")
+        ax.set_ylabel("y (mm)")
+        ax.legend(fontsize=6, loc="best")
+    save(fig, out_dir, "hbp")
+
+
+def plot_smoothing(out_dir, rows, axes):
+    rows = [r for r in rows if os.path.exists(artifact(out_dir, r, "smoothed.csv"))]
+    if not rows:
+        return
+    fig, (ax, axd) = plt.subplots(1, 2, figsize=(13, 5), gridspec_kw={"width_ratios": [3, 2]})
+    first = read_csv(artifact(out_dir, rows[0], "smoothed.csv"))
+    # A window in the middle of the path, so that the noise is visible.
+    lo, hi = int(0.4 * len(first)), max(int(0.6 * len(first)), int(0.4 * len(first)) + 3)
+    win = first[lo:hi]
+    ax.plot([float(p["x_mm"]) for p in win], [float(p["y_mm"]) for p in win], "k.-", lw=0.6,
+            ms=4, label="original (noisy) points")
+    for row in rows:
+        pts = read_csv(artifact(out_dir, row, "smoothed.csv"))[lo:hi]
+        ax.plot([float(p["sx_mm"]) for p in pts], [float(p["sy_mm"]) for p in pts], ".-", lw=0.9,
+                ms=3, label=label(row, axes))
+    ax.set_title(f"{rows[0]['dataset']}: smoothed points (middle of the path)", fontsize=9)
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.legend(fontsize=7)
+    key = axes[0] if axes else None
+    if key:
+        xs = [float(r[key]) for r in rows]
+        axd.plot(xs, [float(r["mean_displacement_mm"]) for r in rows], "o-", label="mean")
+        axd.plot(xs, [float(r["max_displacement_mm"]) for r in rows], "s--", label="max")
+        axd.set_xlabel(key)
+        axd.set_ylabel("displacement from the input (mm)")
+        axd.legend()
+    save(fig, out_dir, "smoothing")
+
+
+def xy(path):
+    pts = read_csv(path)
+    return [float(p["x_mm"]) for p in pts], [float(p["y_mm"]) for p in pts]
+
+
+def plot_fit_overlay(out_dir, rows, axes):
+    rows = [r for r in rows if os.path.exists(artifact(out_dir, r, "output", "points.csv"))]
+    rows = rows[:MAX_PANELS]
+    if not rows:
+        return
+    fig, axs = panels(len(rows))
+    for ax, row in zip(axs, rows):
+        xi, yi = xy(artifact(out_dir, row, "input", "points.csv"))
+        xo, yo = xy(artifact(out_dir, row, "output", "points.csv"))
+        ax.plot(xi, yi, "k.", ms=3, label="input G01 points")
+        ax.plot(xo, yo, "-", color="tab:red", lw=1.0, label="fitted B-spline")
+        ax.set_aspect("equal")
+        ax.set_title(f"{label(row, axes)}\n{row['control_points']} control points, "
+                     f"max dev {float(row['max_deviation_mm']):.4g} mm, "
+                     f"int|dk/ds| {float(row['integral_abs_dkds']):.3g}", fontsize=8)
+        ax.set_xlabel("x (mm)")
+        ax.set_ylabel("y (mm)")
+        ax.legend(fontsize=7)
+    save(fig, out_dir, "fit_overlay")
+
+
+def plot_curvature(out_dir, rows):
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot_fit.py")
+    os.makedirs(os.path.join(out_dir, "figures"), exist_ok=True)
+    for row in rows[:MAX_PANELS]:
+        before = artifact(out_dir, row, "input", "points.csv")
+        after = artifact(out_dir, row, "output", "points.csv")
+        if os.path.exists(before) and os.path.exists(after):
+            stem = os.path.join(out_dir, "figures", f"curvature_{row['index']}")
+            subprocess.run([sys.executable, script, before, after, stem], check=True)
+
+
+def pareto(points):
+    """Indices of points not dominated (both coordinates minimised)."""
+    keep = []
+    for i, (a, b) in enumerate(points):
+        if not any((c <= a and d <= b) and (c < a or d < b) for c, d in points):
+            keep.append(i)
+    return keep
+
+
+def plot_tradeoff(out_dir, rows, axes):
+    rows = [r for r in rows if r.get("control_points") not in (None, "", "nan")]
+    if not rows:
+        return
+    datasets = sorted({r["dataset"] for r in rows})
+    metrics = [("integral_abs_dkds", "integral |dk/ds| ds (1/mm)"),
+               ("cycle_time_out_s", "cycle time estimate (s)")]
+    fig, axs = plt.subplots(len(datasets), 2, figsize=(12, 4.3 * len(datasets)), squeeze=False)
+    for di, name in enumerate(datasets):
+        sel = [r for r in rows if r["dataset"] == name]
+        for mi, (metric, title) in enumerate(metrics):
+            ax = axs[di][mi]
+            pts = [(float(r["control_points"]), float(r[metric])) for r in sel]
+            ax.scatter([p[0] for p in pts], [p[1] for p in pts], c="0.6", s=18, label="sweep point")
+            front = sorted(pareto(pts), key=lambda i: pts[i][0])
+            ax.plot([pts[i][0] for i in front], [pts[i][1] for i in front], "o-", c="tab:red",
+                    ms=6, label=f"Pareto front ({len(front)})")
+            for i in front:
+                ax.annotate(label(sel[i], axes), pts[i], fontsize=6, xytext=(4, 4),
+                            textcoords="offset points")
+            ax.set_xlabel("control points")
+            ax.set_ylabel(title)
+            ax.set_title(name, fontsize=9)
+            ax.legend(fontsize=7)
+    save(fig, out_dir, "tradeoff")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    out_dir = sys.argv[1]
+    with open(os.path.join(out_dir, "sweep.json")) as f:
+        manifest = json.load(f)
+    axes = manifest.get("axes", [])
+    rows = [r for r in read_csv(os.path.join(out_dir, "table.csv")) if r["status"] == "ok"]
+    for figure in manifest.get("figures", []):
+        if figure == "hbp":
+            plot_hbp(out_dir, rows, axes)
+        elif figure == "smoothing":
+            plot_smoothing(out_dir, rows, axes)
+        elif figure == "fit_overlay":
+            plot_fit_overlay(out_dir, rows, axes)
+        elif figure == "curvature":
+            plot_curvature(out_dir, rows)
+        elif figure == "tradeoff":
+            plot_tradeoff(out_dir, rows, axes)
+        else:
+            sys.exit(f"plot_sweep.py: unknown figure '{figure}'")
+
+
+if __name__ == "__main__":
+    main()
