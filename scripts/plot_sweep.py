@@ -135,8 +135,9 @@ def xy(path):
 
 
 def plot_fit_overlay(out_dir, rows, axes):
-    rows = [r for r in rows if os.path.exists(artifact(out_dir, r, "output", "points.csv"))]
-    rows = rows[:MAX_PANELS]
+    skipped = [r for r in rows if float(r.get("fitted_runs", "1")) == 0]
+    rows = [r for r in rows if os.path.exists(artifact(out_dir, r, "output", "points.csv"))
+            and r not in skipped][:MAX_PANELS]
     if not rows:
         return
     fig, axs = panels(len(rows))
@@ -145,13 +146,21 @@ def plot_fit_overlay(out_dir, rows, axes):
         xo, yo = xy(artifact(out_dir, row, "output", "points.csv"))
         ax.plot(xi, yi, "k.", ms=3, label="input G01 points")
         ax.plot(xo, yo, "-", color="tab:red", lw=1.0, label="fitted B-spline")
-        ax.set_aspect("equal")
+        # Zoom on the middle fifth of the input so that noise and fit show.
+        lo, hi = int(0.4 * len(xi)), max(int(0.6 * len(xi)), int(0.4 * len(xi)) + 2)
+        pad = 0.05 * max(max(xi[lo:hi]) - min(xi[lo:hi]), max(yi[lo:hi]) - min(yi[lo:hi]), 1e-3)
+        ax.set_xlim(min(xi[lo:hi]) - pad, max(xi[lo:hi]) + pad)
+        ax.set_ylim(min(yi[lo:hi]) - pad, max(yi[lo:hi]) + pad)
+        ax.set_aspect("equal", adjustable="datalim")
         ax.set_title(f"{label(row, axes)}\n{row['control_points']} control points, "
                      f"max dev {float(row['max_deviation_mm']):.4g} mm, "
                      f"int|dk/ds| {float(row['integral_abs_dkds']):.3g}", fontsize=8)
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("y (mm)")
         ax.legend(fontsize=7)
+    if skipped:
+        fig.suptitle("no cubic output (every subsection left as G01) for: " +
+                     "; ".join(label(r, axes) for r in skipped), fontsize=8)
     save(fig, out_dir, "fit_overlay")
 
 
