@@ -79,6 +79,9 @@ if(TPFIT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(benchmarks)
 endif()
+if(TPFIT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 # Install the library, headers and an exported package so that another
 # project can find_package(tpfit) and link tpfit::tpfit.
