@@ -168,6 +168,48 @@ TEST_F(TinySweep, SecondRunResumesEveryPointAndGivesTheSameTable) {
   EXPECT_EQ(first.rows, second.rows);
 }
 
+TEST_F(TinySweep, PreprocessCountsSubsectionsAsHardSpansPlusSoftBreaks) {
+  Table t;
+  const SweepSummary s = Run(R"(
+name: hbp
+stage: preprocess
+datasets:
+  - generator: line_arc
+    params: {line_length_mm: 5, radius_mm: 10, angle_rad: 3, spacing_mm: 0.1}
+options: {smoothing: {enabled: false}}
+sweep: {axes: {subsection.max_points: [30, 60]}}
+figures: [hbp]
+)",
+                             &t);
+  EXPECT_EQ(s.failed, 0u);
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_GE(t.Number(i, "hbps_run_end"), 2.0);
+    // Every span between hard breaks is cut at its soft breaks.
+    EXPECT_EQ(t.Number(i, "subsections"), t.Number(i, "hbps") - 1 + t.Number(i, "soft_breaks"));
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "points" / t.rows[i].at("hash") / "hbp.csv"));
+  }
+  // Longer subsections allowed: fewer soft breaks needed.
+  EXPECT_LT(t.Number(1, "soft_breaks"), t.Number(0, "soft_breaks"));
+}
+
+TEST(SweepVocabulary, FileDatasetsAcceptOnlySlicingParams) {
+  ExperimentConfig c;
+  const std::string file = std::string(TPFIT_DATA_DIR) + "/gcode/ledfloor_fusion360_small_contour.nc";
+  EXPECT_TRUE(ParseExperimentConfig("name: a\ndatasets: [{file: " + file +
+                                        ", params: {max_moves: 10}}]\n",
+                                    "/tmp/a.yaml", SweepVocabulary(), &c)
+                  .ok());
+  EXPECT_EQ(c.datasets[0].params.at("max_moves"), 10.0);
+  const Status bad = ParseExperimentConfig(
+      "name: a\ndatasets: [{file: " + file + ", params: {radius_mm: 1}}]\n", "/tmp/a.yaml",
+      SweepVocabulary(), &c);
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("unknown parameter 'radius_mm' of a file dataset"),
+            std::string::npos)
+      << bad.message();
+}
+
 TEST(DatasetSource, GeneratedNoiseIsSeededAndFileSlicesKeepRequestedMoves) {
   DatasetSpec a;
   a.name = a.generator = "helix";
