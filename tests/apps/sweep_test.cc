@@ -150,3 +150,30 @@ TEST_F(SweepCommand, InvalidConfigFailsBeforeAnyWorkNamingTheKey) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(SweepCommand, DrawsTheConfiguredFiguresAsPngAndSvg) {
+  const fs::path config = WriteConfig(R"(name: figs
+stage: fit
+datasets:
+  - generator: circle
+    seed: 2
+    params: {radius_mm: 5, angle_rad: 2, points: 40, noise_mm: 0.002}
+sweep: {axes: {tolerance_mm: [0.05, 0.01]}}
+figures: [tradeoff, fit_overlay]
+)");
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(Tpfit("sweep " + config.string() + " --jobs 2 --out " + out.string(), dir_ / "f.log"),
+            0)
+      << Slurp(dir_ / "f.log");
+  for (const char* stem : {"tradeoff", "fit_overlay"}) {
+    for (const char* ext : {".png", ".svg"}) {
+      const fs::path f = out / "figures" / (std::string(stem) + ext);
+      ASSERT_TRUE(fs::exists(f)) << f;
+      EXPECT_GT(fs::file_size(f), 1000u) << f;
+    }
+  }
+}
+
+}  // namespace
