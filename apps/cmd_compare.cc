@@ -1,0 +1,122 @@
+// tpfit compare FILE --tolerance MM --methods ceres,occ-bsc,occ-var,occ-p2b
+//               [--out DIR] [--repeats N] [--max_runs N] [--set key=value,...]
+// Every method on the same subsections of one shared preprocessing, with the
+// same output building, tolerance certificate and evaluation; one table row
+// per method (pipeline/compare_run.h, pipeline/compare_table.h).
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "apps/command_registry.h"
+#include "apps/common_flags.h"
+#include "base/atomic_file.h"
+#include "base/plot_runner.h"
+#include "evaluation/evaluation_writer.h"
+#include "experiments/fit_option_table.h"
+#include "io/gcode_reader.h"
+#include "pipeline/compare_run.h"
+#include "pipeline/compare_table.h"
+
+DEFINE_string(methods, "ceres,occ-bsc,occ-var,occ-p2b",
+              "compare: comma-separated C2-stage fitters to compare");
+DEFINE_int32(repeats, 3, "compare: fit repeats per method; the table gives the median time");
+DEFINE_int32(max_runs, 0, "compare: compare only the first N G1 runs of the file (0: all)");
+DECLARE_string(set);
+DECLARE_int32(min_run_moves);
+
+namespace tpfit::apps {
+namespace {
+
+int Fail(const Status& s) {
+  std::cerr << "tpfit compare: " << s.message() << "\n";
+  return s.ExitCode();
+}
+
+std::vector<std::string> SplitCommas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (!item.empty()) parts.push_back(item);
+  }
+  return parts;
+}
+
+std::string CommandLine(const std::string& input) {
+  std::ostringstream c;
+  c << "tpfit compare " << input << " --tolerance " << FLAGS_tolerance << " --methods "
+    << FLAGS_methods << " --repeats " << FLAGS_repeats;
+  if (FLAGS_max_runs > 0) c << " --max_runs " << FLAGS_max_runs;
+  if (!FLAGS_set.empty()) c << " --set " << FLAGS_set;
+  return c.str();
+}
+
+Status WriteOutputs(const ComparisonResult& result, const std::string& markdown,
+                    const std::string& directory) {
+  if (Status s = MakeDirectories(directory); !s.ok()) return s;
+  if (Status s = WriteFileAtomically(directory + "/comparison.csv", ComparisonCsv(result));
+      !s.ok()) {
+    return s;
+  }
+  if (Status s = WriteFileAtomically(directory + "/comparison.md", markdown); !s.ok()) return s;
+  std::vector<std::string> plot_args = {directory + "/compare"};
+  for (const MethodComparison& m : result.methods) {
+    if (Status s = WriteEvaluationOutputs(m.evaluation, directory + "/" + m.method); !s.ok()) {
+      return s;
+    }
+    plot_args.push_back(m.method + "=" + directory + "/" + m.method + "/points.csv");
+  }
+  if (!FLAGS_figures) return Status::Ok();
+  return RunPlotScript(std::string(TPFIT_SCRIPTS_DIR) + "/plot_compare.py", plot_args);
+}
+
+int RunCompare(const std::vector<std::string>& args) {
+  if (args.size() != 1) return UsageError("compare", "expected exactly one input FILE");
+  const std::string input = args[0];
+  if (!(FLAGS_tolerance > 0.0) || !std::isfinite(FLAGS_tolerance)) {
+    return Fail(Status::InvalidInput("--tolerance must be a positive number of mm, got " +
+                                     std::to_string(FLAGS_tolerance)));
+  }
+  FitPipelineOptions options;
+  OptionMap overrides;
+  if (Status s = ParseOptionAssignments(FLAGS_set, &overrides); !s.ok()) return Fail(s);
+  overrides["tolerance_mm"] = FLAGS_tolerance;
+  if (Status s = ApplyFitOptions(overrides, &options); !s.ok()) return Fail(s);
+  options.threads = FLAGS_threads;
+  CompareOptions compare;
+  compare.repeats = FLAGS_repeats;
+  compare.max_runs = FLAGS_max_runs > 0 ? static_cast<std::size_t>(FLAGS_max_runs) : 0;
+  compare.min_run_moves = FLAGS_min_run_moves;
+  if (std::string why; !compare.IsValid(&why)) return Fail(Status::InvalidInput(why));
+  std::vector<CompareMethod> methods;
+  if (Status s = MakeCompareMethods(SplitCommas(FLAGS_methods), options, &methods); !s.ok()) {
+    return Fail(s);
+  }
+
+  Program program;
+  if (Status s = ReadProgramFile(input, &program); !s.ok()) return Fail(s);
+  std::cerr << "tpfit compare: " << input << ": " << program.toolpath.runs.size()
+            << " G1 runs, " << methods.size() << " methods x " << compare.repeats
+            << " repeats\n";
+  ComparisonResult result;
+  if (Status s = RunComparison(program, options, compare, methods, &result); !s.ok()) {
+    return Fail(s);
+  }
+  const std::string markdown = ComparisonMarkdown(result, options.tolerance_mm, CommandLine(input));
+  if (FLAGS_out.empty()) {
+    std::cout << markdown;
+    return 0;
+  }
+  if (Status s = WriteOutputs(result, markdown, FLAGS_out); !s.ok()) return Fail(s);
+  std::cerr << "tpfit compare: wrote " << FLAGS_out << "/comparison.{md,csv}\n";
+  return 0;
+}
+
+TPFIT_REGISTER_COMMAND({"compare",
+                        "tpfit compare FILE --tolerance MM [--methods ceres,occ-bsc,occ-var,"
+                        "occ-p2b] [--out DIR] [--repeats N] [--max_runs N] [--set key=value,...]",
+                        "fit with every method on the same subsections; one table row each",
+                        RunCompare});
+
+}  // namespace
+}  // namespace tpfit::apps
