@@ -7,12 +7,14 @@
 #   TPFIT_JOBS       build jobs (default nproc)
 #   TPFIT_BENCH      benchmarks to run (default "pipeline scaling memory")
 #   TPFIT_BENCH_FILTER  --benchmark_filter regex for pipeline/scaling (default all)
+#   TPFIT_MEMORY_MOVES  generated moves for the memory runs (default 1000000)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${TPFIT_BUILD_DIR:-build/release}
 JOBS=${TPFIT_JOBS:-$(nproc)}
 BENCHES=${TPFIT_BENCH:-pipeline scaling memory}
 FILTER=${TPFIT_BENCH_FILTER:-.}
+MEMORY_MOVES=${TPFIT_MEMORY_MOVES:-1000000}
 OUT=results/perf
 mkdir -p "$OUT"
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
@@ -25,8 +27,8 @@ for b in $BENCHES; do
     : >"$OUT/memory.jsonl"
     for args in "--file=gsender_mb31_relief_raster.nc" \
                 "--file=gsender_mb31_relief_raster.nc --window_points=20000" \
-                "--generate=1000000" \
-                "--generate=1000000 --window_points=50000"; do
+                "--generate=$MEMORY_MOVES" \
+                "--generate=$MEMORY_MOVES --window_points=50000"; do
       # shellcheck disable=SC2086
       "$BUILD_DIR/benchmarks/bench_memory" $args | tee -a "$OUT/memory.jsonl"
     done
