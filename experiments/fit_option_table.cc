@@ -157,6 +157,9 @@ std::vector<FitOptionBinding> MakeBindings() {
                                     FIELD(c2_fit.fit.foot_point_mode)));
   t.push_back(Int("fit.max_control_points", 4, 100000, "control point cap per subsection",
                   FIELD(c2_fit.max_control_points)));
+  t.push_back(Int("soft_break_tangent_window", 0, 1000,
+                  "points on either side for the soft-break tangent; 0: none",
+                  FIELD(soft_break_tangent_window)));
   t.push_back(Bool("blend.enabled", "G2 blending at soft breaks on/off", FIELD(blend_enabled)));
   t.push_back(Choice<BlendConstraintMethod>(
       "blend.method", "curvature-vector constraint", {"penalty", "augmented_lagrangian"},

@@ -46,6 +46,7 @@ bool FitPipelineOptions::IsValid(std::string* why) const {
     return fail("resample options out of range");
   }
   if (threads < 0) return fail("threads must be >= 0");
+  if (soft_break_tangent_window < 0) return fail("soft_break_tangent_window must be >= 0");
   if (fitter != "ceres" && fitter != "occ-bsc" && fitter != "occ-p2b" && fitter != "occ-var") {
     return fail("unknown fitter '" + fitter + "'");
   }

@@ -65,6 +65,10 @@ struct FitPipelineOptions {
   // ("occ-bsc", "occ-p2b", "occ-var").
   std::string fitter = "ceres";
   CeresCurveFitterOptions c2_fit = DefaultC2FitOptions();  // dimensionless weights
+  // Both fits next to a soft break get the same end tangent, estimated from
+  // a least-squares quadratic over this many reduced points on either side
+  // (points); 0 imposes none (the blend then also absorbs the tangent kink).
+  int soft_break_tangent_window = 6;
   bool blend_enabled = true;
   BlendOptions blend;
 

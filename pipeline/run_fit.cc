@@ -1,38 +1,47 @@
 #include "pipeline/run_fit.h"
 
 #include <algorithm>
+#include <Eigen/Dense>
 #include <chrono>
 
 #include "pipeline/blend_stage.h"
-#include "pipeline/hbp_three_point_arc.h"
 
 namespace tpfit {
 namespace {
-
-// Triples closer to collinear than this sine use the chord as tangent.
-constexpr double kTangentCollinearSine = 1e-9;
 
 double SecondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The tangent both neighbours are given at a soft break: the mean of the
-// three-point-arc tangents of the smoothed points on either side.
-Eigen::Vector3d SoftBreakTangent(const std::vector<Eigen::Vector3d>& left,
-                                 const std::vector<Eigen::Vector3d>& right) {
-  const std::size_t n = left.size();
-  const Eigen::Vector3d in = n >= 3 ? IncomingArcTangent(left[n - 3], left[n - 2], left[n - 1],
-                                                         kTangentCollinearSine)
-                                    : (left[n - 1] - left[n - 2]).normalized();
-  const Eigen::Vector3d out = right.size() >= 3
-                                  ? OutgoingArcTangent(right[0], right[1], right[2],
-                                                       kTangentCollinearSine)
-                                  : (right[1] - right[0]).normalized();
-  const Eigen::Vector3d sum = in + out;
-  // Opposite tangents (a reversal that was not a hard break): no constraint.
-  return sum.norm() > 1e-6 ? sum.normalized() : Eigen::Vector3d::Zero();
+// The tangent both neighbours are given at a soft break: the derivative at
+// the break of a least-squares quadratic through the points within
+// `half_window` positions on either side (chord-length parameter). A
+// three-point estimate would carry the points' noise straight into the
+// tangent, and a tangent off by e rad pulls a piece of length L off by ~e L.
+Eigen::Vector3d SoftBreakTangent(const std::vector<Eigen::Vector3d>& points, std::size_t at,
+                                 int half_window) {
+  const std::size_t lo = at >= static_cast<std::size_t>(half_window) ? at - half_window : 0;
+  const std::size_t hi = std::min(points.size() - 1, at + half_window);
+  const int n = static_cast<int>(hi - lo + 1);
+  Eigen::MatrixXd a(n, 3);
+  Eigen::MatrixXd b(n, 3);
+  double s = 0.0;
+  std::vector<double> param(n);
+  for (std::size_t i = lo; i <= hi; ++i) {
+    if (i > lo) s += (points[i] - points[i - 1]).norm();
+    param[i - lo] = s;
+  }
+  const double s0 = param[at - lo];
+  const double scale = std::max(param.back(), 1e-12);
+  for (int k = 0; k < n; ++k) {
+    const double t = (param[k] - s0) / scale;
+    a.row(k) << 1.0, t, t * t;
+    b.row(k) = points[lo + k].transpose();
+  }
+  const Eigen::MatrixXd coeff = a.colPivHouseholderQr().solve(b);
+  const Eigen::Vector3d d = coeff.row(1).transpose();
+  return d.norm() > 0.0 ? d.normalized() : Eigen::Vector3d::Zero();
 }
-
 
 }  // namespace
 
@@ -88,7 +97,10 @@ SpanFitResult FitSpan(const G1Run& run, const RunPlan& plan, std::size_t span_in
   // Tangents at the soft breaks inside the span, shared by both neighbours.
   std::vector<Eigen::Vector3d> tangents;
   for (std::size_t s = span.first_subsection; s < span.last_subsection; ++s) {
-    tangents.push_back(SoftBreakTangent(pre.smoothed[s], pre.smoothed[s + 1]));
+    tangents.push_back(options.soft_break_tangent_window > 0
+                           ? SoftBreakTangent(pre.reduced_points, pre.subsections[s].last,
+                                              options.soft_break_tangent_window)
+                           : Eigen::Vector3d::Zero());
   }
   for (std::size_t s = span.first_subsection; s <= span.last_subsection; ++s) {
     const Subsection& sub = pre.subsections[s];

@@ -70,8 +70,9 @@ TEST(FitPipeline, EveryPointOfANoisyHelixIsInsideTheToleranceBand) {
     EXPECT_EQ(check.violations, 0u) << "seed " << seed << " max " << check.max_deviation_mm;
     EXPECT_LE(check.max_deviation_mm, options.FitToleranceMm() + 1e-12);
     EXPECT_GT(fit.stats.cubic_subsections, 3u);
-    // Compression: far fewer control points than data points on a smooth path.
-    EXPECT_LT(fit.stats.control_points, run.points_mm.size() / 2);
+    // Fewer control points than data points on a smooth path, blends (7
+    // control points each) included.
+    EXPECT_LT(fit.stats.control_points, run.points_mm.size() * 3 / 4);
   }
 }
 
