@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <system_error>
 
@@ -60,6 +61,12 @@ class LineParser {
       } else if (c == '#' || c == '[') {
         return ErrorAt(pos_, std::string("unsupported '") + c +
                                  "': parameters and expressions are not supported");
+      } else if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) {
+        // Control or non-ASCII bytes (binary files) are named by value: as
+        // raw characters they would print as nothing or as mojibake.
+        char hex[8];
+        std::snprintf(hex, sizeof(hex), "0x%02X", static_cast<unsigned char>(c));
+        return ErrorAt(pos_, std::string("unexpected byte ") + hex + " (not G-code text)");
       } else {
         return ErrorAt(pos_, std::string("unexpected character '") + c + "'");
       }

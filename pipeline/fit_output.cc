@@ -1,5 +1,6 @@
 #include "pipeline/fit_output.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/dialects/g1_dialect.h"
@@ -74,7 +75,22 @@ Status BuildRunOutput(const Program& program, std::size_t run_index, const RunFi
                       RunOutput* out) {
   *out = RunOutput();
   const G1Run& run = program.toolpath.runs[run_index];
-  SplineDialectOptions g1_only = dialect;
+  // A program that switches G20/G21 prints each run in the units in force
+  // there (the dialect options carry the units at the first motion).
+  SplineDialectOptions run_dialect_storage = dialect;
+  if (run.units != dialect.format.units) {
+    run_dialect_storage.format.units = run.units;
+    const double chord =
+        options.tolerance_mm * options.chord_share - PrintingErrorMm(run_dialect_storage.format);
+    if (!(chord > 0.0)) {
+      return Status::InvalidInput("tolerance " + std::to_string(options.tolerance_mm) +
+                                  " mm is too small for the printed decimals of a run in other "
+                                  "units; use more --decimals");
+    }
+    run_dialect_storage.g1.chord_tolerance_mm = std::min(chord, dialect.g1.chord_tolerance_mm);
+  }
+  const SplineDialectOptions& dialect_for_run = run_dialect_storage;
+  SplineDialectOptions g1_only = dialect_for_run;
   g1_only.dialect = SplineDialect::kG1;
   // Consecutive pieces of the same output kind are written together.
   std::size_t i = 0;
@@ -84,13 +100,14 @@ Status BuildRunOutput(const Program& program, std::size_t run_index, const RunFi
     for (; i < fit.pieces.size() && (fit.pieces[i].curve.degree == 1) == polyline; ++i) {
       group.push_back({fit.pieces[i].curve, fit.pieces[i].feed_mm_per_min});
       const BSplineCurve& c = fit.pieces[i].curve;
-      if (polyline || dialect.dialect == SplineDialect::kG1) {
-        out->output_geometry.push_back(PrintedChords(c, dialect.g1, dialect.format));
+      if (polyline || dialect_for_run.dialect == SplineDialect::kG1) {
+        out->output_geometry.push_back(
+            PrintedChords(c, dialect_for_run.g1, dialect_for_run.format));
       } else {
-        out->output_geometry.push_back(PrintedSpline(c, dialect.format));
+        out->output_geometry.push_back(PrintedSpline(c, dialect_for_run.format));
       }
     }
-    const SplineDialectOptions& o = polyline ? g1_only : dialect;
+    const SplineDialectOptions& o = polyline ? g1_only : dialect_for_run;
     if (Status s = WriteSplineDialect(group, o, &out->lines); !s.ok()) return s;
   }
   out->check = CheckTolerance(out->output_geometry, run.points_mm, options.tolerance_mm);

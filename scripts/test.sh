@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # README quick-start command 2: install what is missing, build (Release) and
-# run the whole GoogleTest suite through CTest.
+# run the whole GoogleTest suite through CTest; then build the suite again
+# under ASan+UBSan (the "asan" preset) and run it, less the slow corpus-wide
+# tests (TPFIT_SANITIZE=0 skips this second stage).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -9,3 +11,20 @@ JOBS=${TPFIT_JOBS:-$(nproc)}
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$BUILD_DIR" -j "$JOBS"
 ctest --test-dir "$BUILD_DIR" -j "$JOBS" --output-on-failure
+
+if [[ "${TPFIT_SANITIZE:-1}" != 0 ]]; then
+  ASAN_DIR=${TPFIT_ASAN_BUILD_DIR:-build/asan}
+  # The sanitized stage: the library, the CLI and the test binaries whose
+  # code the sanitizers have most to say about (parsing, geometry,
+  # evaluation, the pipeline, and the end-to-end reliability battery). The
+  # OCC baselines and benchmarks are left to the Release stage.
+  cmake --preset asan -B "$ASAN_DIR" -DTPFIT_WITH_OCC=OFF > /dev/null
+  cmake --build "$ASAN_DIR" -j "$JOBS" --target tpfit_cli tpfit_base_tests tpfit_io_tests \
+    tpfit_geometry_tests tpfit_evaluation_tests tpfit_pipeline_tests tpfit_reliability_tests
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  # Corpus-wide tests (every data/gcode file, the rs274 oracle) take minutes
+  # under the sanitizers; the Release stage runs them.
+  # Only the targets above are built: skip the others' placeholders.
+  ctest --test-dir "$ASAN_DIR" -j "$JOBS" --output-on-failure -E 'NOT_BUILT|Rs274|Oracle|NothingLost'
+fi

@@ -1,0 +1,2 @@
+name: [1, 2]
+datasets: {generator: helix}

@@ -1,0 +1,3 @@
+name: wrong_types
+datasets: [{generator: helix}]
+options: {tolerance_mm: fast}

@@ -1,0 +1,5 @@
+G21 G90 G17
+G0 X0 Y0 Z1
+G1 Z0 F600
+X1 Y0.1
+X2 Y0.3 (unfinished
