@@ -38,7 +38,7 @@ std::filesystem::path FreshDirectory(const std::string& name) {
   return dir;
 }
 
-int Run(const std::string& args, const std::filesystem::path& log) {
+int RunTpfit(const std::string& args, const std::filesystem::path& log) {
   const std::string command = std::string(TPFIT_BINARY) + " " + args + " > " + log.string() + " 2>&1";
   const int rc = std::system(command.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -75,7 +75,7 @@ class FitCommand : public ::testing::Test {
     dir_ = FreshDirectory("tpfit_fit_test");
     input_ = std::string(TPFIT_DATA_DIR) + "/gcode/ledfloor_fusion360_wall_contour_pocket.nc";
     output_ = dir_ / "fitted.nc";
-    ASSERT_EQ(Run("fit " + input_ + " --tolerance 0.01 -o " + output_.string() + " --out " +
+    ASSERT_EQ(RunTpfit("fit " + input_ + " --tolerance 0.01 -o " + output_.string() + " --out " +
                       (dir_ / "report").string() + " --figures=false",
                   dir_ / "log"),
               0)
@@ -168,15 +168,15 @@ TEST(FitCommandErrors, MissingInputAndBadTolerancesFailWithoutOutput) {
   const std::filesystem::path dir = FreshDirectory("tpfit_fit_errors");
   const std::string input = std::string(TPFIT_DATA_DIR) + "/gcode/ledfloor_fusion360_small_contour.nc";
   const std::string out = (dir / "o.nc").string();
-  EXPECT_EQ(Run("fit /no/such/file.nc --tolerance 0.01 -o " + out, dir / "log"), 3);
+  EXPECT_EQ(RunTpfit("fit /no/such/file.nc --tolerance 0.01 -o " + out, dir / "log"), 3);
   EXPECT_NE(ReadAll(dir / "log").find("/no/such/file.nc"), std::string::npos);
-  EXPECT_EQ(Run("fit " + input + " --tolerance 0 -o " + out, dir / "log"), 2);
+  EXPECT_EQ(RunTpfit("fit " + input + " --tolerance 0 -o " + out, dir / "log"), 2);
   EXPECT_NE(ReadAll(dir / "log").find("--tolerance"), std::string::npos);
-  EXPECT_EQ(Run("fit " + input + " --tolerance -1 -o " + out, dir / "log"), 2);
+  EXPECT_EQ(RunTpfit("fit " + input + " --tolerance -1 -o " + out, dir / "log"), 2);
   // A band narrower than the printed resolution cannot be met: reported.
-  EXPECT_EQ(Run("fit " + input + " --tolerance 1e-6 -o " + out, dir / "log"), 2);
+  EXPECT_EQ(RunTpfit("fit " + input + " --tolerance 1e-6 -o " + out, dir / "log"), 2);
   EXPECT_NE(ReadAll(dir / "log").find("too small"), std::string::npos) << ReadAll(dir / "log");
-  EXPECT_EQ(Run("fit " + input + " --tolerance 0.01", dir / "log"), 1);  // no -o
+  EXPECT_EQ(RunTpfit("fit " + input + " --tolerance 0.01", dir / "log"), 1);  // no -o
   EXPECT_FALSE(std::filesystem::exists(out));
   std::filesystem::remove_all(dir);
 }
