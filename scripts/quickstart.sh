@@ -8,7 +8,7 @@ bash scripts/install-deps.sh
 BUILD_DIR=${TPFIT_BUILD_DIR:-build/release}
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$BUILD_DIR" -j "$(nproc)" --target tpfit_cli
-SAMPLE=data/gcode/ledfloor_fusion360_wall_contour_pocket.nc
+SAMPLE=data/gcode/gsender_sheeptile_fusion360_pocket_parallel.nc
 OUT=results/quickstart
 mkdir -p "$OUT"
 "$BUILD_DIR/apps/tpfit" fit "$SAMPLE" --tolerance 0.01 -o "$OUT/fitted.nc" --out "$OUT"
