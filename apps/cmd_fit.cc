@@ -125,7 +125,7 @@ int RunFit(const std::vector<std::string>& args) {
   for (std::size_t r = 0; r < toolpath.runs.size(); ++r) {
     const RunFitResult& run_fit = fit.runs[r];
     bool any_cubic = false;
-    for (const FittedPiece& p : run_fit.pieces) any_cubic |= p.curve.degree == 3;
+    for (const FittedPiece& p : run_fit.pieces) any_cubic |= p.curve.degree >= 2;
     const bool replace =
         any_cubic && toolpath.runs[r].num_moves() >= static_cast<std::size_t>(FLAGS_min_run_moves);
     report.run_replaced.push_back(replace);

@@ -31,9 +31,9 @@ class FailureRecordingFitter : public CurveFitter {
     std::string failure;
     if (!r.usable) {
       failure = r.message.empty() ? "not usable (no message)" : r.message;
-    } else if (r.curve.degree != 3) {
+    } else if (r.curve.degree < 2) {
       failure = "degree " + std::to_string(r.curve.degree) +
-                " curve, the pipeline takes cubics only";
+                " curve, the pipeline takes splines of degree 2 and up";
     }
     if (!failure.empty()) {
       std::lock_guard<std::mutex> lock(mutex_);

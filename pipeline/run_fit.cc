@@ -153,7 +153,7 @@ SpanFitResult FitSpan(const G1Run& run, const RunPlan& plan, std::size_t span_in
     out.stats.blend_s = SecondsSince(tb);
   }
   for (const FittedPiece& p : out.pieces) {
-    if (p.curve.degree == 3) out.stats.control_points += p.curve.control_points.size();
+    if (p.curve.degree >= 2) out.stats.control_points += p.curve.control_points.size();
   }
   return out;
 }

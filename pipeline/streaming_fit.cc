@@ -36,7 +36,7 @@ Status FitWindow(const Program& program, std::size_t first, std::size_t last,
       result->notes.push_back("run " + std::to_string(r) + ": " + note);
     }
     bool any_cubic = false;
-    for (const FittedPiece& p : run_fit.pieces) any_cubic |= p.curve.degree == 3;
+    for (const FittedPiece& p : run_fit.pieces) any_cubic |= p.curve.degree >= 2;
     const bool replace =
         any_cubic && program.toolpath.runs[r].num_moves() >=
                          static_cast<std::size_t>(windowed.min_run_moves);

@@ -67,9 +67,12 @@ FitRequest MakeRequest(const std::vector<Eigen::Vector3d>& points, double tolera
   return r;
 }
 
-bool IsCubicCurve(const BSplineCurve& c) {
+// The pipeline's own fits are cubic; a baseline may return another degree
+// (OCC's variational fit needs degree 5 for C2), which is kept as a spline
+// piece (only cubic pieces are blended; the g1 dialect writes any degree).
+bool IsSplineCurve(const BSplineCurve& c) {
   std::string why;
-  return c.degree == 3 && c.IsValid(&why);
+  return c.degree >= 2 && c.IsValid(&why);
 }
 
 }  // namespace
@@ -132,7 +135,7 @@ SubsectionFitResult FitSubsection(const FitPipelineOptions& options, const Curve
     }
     const FitResult c2 =
         c2_fitter.Fit(MakeRequest(samples, tolerance * (1.0 - used_share), input));
-    if (c2.usable && IsCubicCurve(c2.curve)) {
+    if (c2.usable && IsSplineCurve(c2.curve)) {
       const double deviation = MaxDeviation(c2.curve, input.original);
       if (deviation <= tolerance) {
         result.path = SubsectionFitPath::kSmoothedResampled;
@@ -147,7 +150,7 @@ SubsectionFitResult FitSubsection(const FitPipelineOptions& options, const Curve
     }
     // Fallback: the C2 fitter on the original points.
     const FitResult direct = c2_fitter.Fit(MakeRequest(input.original, tolerance, input));
-    if (direct.usable && IsCubicCurve(direct.curve)) {
+    if (direct.usable && IsSplineCurve(direct.curve)) {
       const double deviation = MaxDeviation(direct.curve, input.original);
       if (deviation <= tolerance) {
         result.path = SubsectionFitPath::kDirect;

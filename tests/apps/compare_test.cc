@@ -83,14 +83,15 @@ TEST(CompareCommand, TableHasEveryMethodAndNoViolationsWhereFitsSucceeded) {
     EXPECT_LE(std::stod(row.at("max_deviation_mm")), 0.01) << methods[i];
     EXPECT_GT(std::stod(row.at("cycle_time_s")), 0.0) << methods[i];
   }
-  // The project's fitter and the cubic OCC baselines fit splines here.
-  for (std::size_t i : {0u, 1u, 3u}) {
+  // Every method fits splines here (occ-var's are degree 5, kept as spline
+  // pieces).
+  for (std::size_t i : {0u, 1u, 2u, 3u}) {
     EXPECT_GT(std::stoi(rows[i].at("cubic_subsections")), 0) << methods[i];
     EXPECT_GT(std::stoi(rows[i].at("control_points")), 0) << methods[i];
   }
-  // occ-var gives degree-5 curves, which the cubic-only pipeline rejects: its
-  // row must say so as failures rather than be missing.
-  EXPECT_GT(std::stoi(rows[2].at("failed_fit_calls")), 0);
+  // A degree-5 spline is not cubic: occ-var's row must still be there, with
+  // its (non-cubic) pieces counted as fitted subsections.
+  EXPECT_GT(std::stoi(rows[2].at("cubic_subsections")), 0);
 
   const std::string md = ReadAll(dir / "comparison.md");
   for (const std::string& m : methods) EXPECT_NE(md.find("| " + m + " |"), std::string::npos) << m;
