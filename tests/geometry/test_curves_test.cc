@@ -32,7 +32,9 @@ TEST(TestCurves, CircleArcLiesOnTheCircleWithEqualSteps) {
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     EXPECT_NEAR(s.points[i].norm(), 5.0, kExact);
     EXPECT_DOUBLE_EQ(s.curvature_per_mm[i], 0.2);
-    if (i > 0) EXPECT_NEAR((s.points[i] - s.points[i - 1]).norm(), step, kExact);
+    if (i > 0) {
+      EXPECT_NEAR((s.points[i] - s.points[i - 1]).norm(), step, kExact);
+    }
   }
   EXPECT_LT((s.points.back() - Eigen::Vector3d(0, -5, 0)).norm(), kExact);
   EXPECT_NE(s.generator.find("circle_arc"), std::string::npos);

@@ -114,13 +114,17 @@ std::vector<Fig5Fit> RunFig5(double tolerance_mm, const std::string& label) {
     EXPECT_TRUE(MakeDirectories(out).ok());
     EXPECT_TRUE(WriteFileAtomically(out + "/fig5.csv", csv).ok());
     for (const Fig5Fit& f : fits) {
-      if (f.usable) EXPECT_TRUE(WriteEvaluationOutputs(f.evaluation, out + "/" + f.name).ok());
+      if (f.usable) {
+        EXPECT_TRUE(WriteEvaluationOutputs(f.evaluation, out + "/" + f.name).ok());
+      }
     }
   }
   std::fprintf(stderr, "%s", csv.c_str());
   for (const Fig5Fit& f : fits) {
     EXPECT_TRUE(f.usable) << f.name << ": " << f.message;
-    if (f.usable) EXPECT_GT(f.evaluation.total.length_mm, 0.0) << f.name;
+    if (f.usable) {
+      EXPECT_GT(f.evaluation.total.length_mm, 0.0) << f.name;
+    }
   }
   return fits;
 }

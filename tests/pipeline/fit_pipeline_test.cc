@@ -157,7 +157,7 @@ TEST(FitPipeline, CornersStaySharpAndAreReproducedExactly) {
       Polygon({{0, 0, 0}, {20, 0, 0}, {20, 20, 0}, {0, 20, 0}, {0, 0, 0}}, 0.5);
   const G1Run run = RunOf(sq.points);
   const RunFitResult fit = Fit(run, FitPipelineOptions());
-  for (const Eigen::Vector3d corner :
+  for (const Eigen::Vector3d& corner :
        {Eigen::Vector3d(20, 0, 0), Eigen::Vector3d(20, 20, 0), Eigen::Vector3d(0, 20, 0)}) {
     bool found = false;
     for (const FittedPiece& p : fit.pieces) {

@@ -147,7 +147,9 @@ TEST(HbpIdentification, EveryOriginalPointIsTraceable) {
   for (std::size_t k = 0; k < pts.size(); ++k) {
     const std::size_t j = r.original_to_reduced[k];
     EXPECT_LE(r.reduced_indices[j], k);
-    if (j + 1 < r.reduced_indices.size()) EXPECT_LT(k, r.reduced_indices[j + 1]);
+    if (j + 1 < r.reduced_indices.size()) {
+      EXPECT_LT(k, r.reduced_indices[j + 1]);
+    }
   }
   for (std::size_t pos = 0; pos < r.hbp_positions.size(); ++pos) {
     EXPECT_EQ(r.hbp_indices[pos], r.reduced_indices[r.hbp_positions[pos]]);

@@ -120,7 +120,9 @@ TEST(PointSmoothing, MuToZeroWithConstraintStretchesMonotonically) {
     const double s = Stretch(r.points);
     EXPECT_LE(s, previous_stretch * (1 + 1e-12)) << mu;
     previous_stretch = s;
-    if (mu == 0.0) EXPECT_LT(MaxDeviation(r.points, previous), 1e-2 * RmsRadius(p));
+    if (mu == 0.0) {
+      EXPECT_LT(MaxDeviation(r.points, previous), 1e-2 * RmsRadius(p));
+    }
     previous = r.points;
   }
 }
