@@ -12,6 +12,7 @@
 #include "apps/common_flags.h"
 #include "apps/fit_artifacts.h"
 #include "base/atomic_file.h"
+#include "evaluation/tolerance_estimate.h"
 #include "experiments/fit_option_table.h"
 #include "io/gcode_reader.h"
 #include "io/gcode_writer.h"
@@ -27,6 +28,9 @@ DEFINE_bool(allow_violations, false,
 DEFINE_string(set, "", "fit/compare/sweep: option overrides key=value,key=value (see README)");
 DEFINE_double(mu, -1.0, "fit: smoothing weight mu in [0,1]; -1 keeps the default (0.8)");
 DEFINE_int32(min_run_moves, 3, "fit: G1 runs with fewer moves pass through unchanged");
+DEFINE_bool(estimate_tolerance, false,
+            "fit: print the CAM chordal tolerance estimated from the G01 points and the "
+            "suggested fit tolerance (half of it), then exit without fitting");
 
 namespace tpfit::apps {
 namespace {
@@ -71,9 +75,11 @@ std::string InsertHeader(const std::string& text, const std::vector<std::string>
 
 int RunFit(const std::vector<std::string>& args) {
   if (args.size() != 1) return UsageError("fit", "expected exactly one input FILE");
-  if (FLAGS_o.empty()) return UsageError("fit", "missing -o OUT (the fitted G-code file)");
+  if (FLAGS_o.empty() && !FLAGS_estimate_tolerance) {
+    return UsageError("fit", "missing -o OUT (the fitted G-code file)");
+  }
   const std::string input = args[0];
-  if (std::filesystem::absolute(FLAGS_o) == std::filesystem::absolute(input)) {
+  if (!FLAGS_o.empty() && std::filesystem::absolute(FLAGS_o) == std::filesystem::absolute(input)) {
     return UsageError("fit", "-o must not be the input file");
   }
 
@@ -94,6 +100,14 @@ int RunFit(const std::vector<std::string>& args) {
   Program program;
   if (Status s = ReadProgramFile(input, &program); !s.ok()) return Fail(s);
   for (const std::string& note : program.notes) std::cerr << "note: " << note << "\n";
+  if (FLAGS_estimate_tolerance) {
+    const ToleranceEstimate e = EstimateToleranceFromG01(program.toolpath);
+    std::cout << input << ": estimated CAM tolerance " << e.estimated_tolerance_mm
+              << " mm (95th percentile of segment sagittas at " << e.vertices_used
+              << " smooth vertices); suggested --tolerance " << e.suggested_fit_tolerance_mm
+              << "\n";
+    return 0;
+  }
   const int decimals =
       FLAGS_decimals >= 0 ? FLAGS_decimals : (program.units == LengthUnits::kInch ? 6 : 4);
   SplineDialectOptions dialect_options;
