@@ -28,7 +28,9 @@ void ExpectConsistent(const G1Run& run, const PreprocessedRun& pre) {
   EXPECT_EQ(pre.smoothed.size(), pre.subsections.size());
   for (std::size_t s = 0; s < pre.subsections.size(); ++s) {
     const Subsection& sub = pre.subsections[s];
-    if (s > 0) EXPECT_EQ(sub.first, pre.subsections[s - 1].last);
+    if (s > 0) {
+      EXPECT_EQ(sub.first, pre.subsections[s - 1].last);
+    }
     ASSERT_EQ(pre.smoothed[s].size(), sub.num_points());
     // Ends fixed exactly: neighbouring subsections still join.
     EXPECT_EQ(pre.smoothed[s].front(), run.points_mm[h.reduced_indices[sub.first]]);

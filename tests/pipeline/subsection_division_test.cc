@@ -34,7 +34,9 @@ TEST(SubsectionDivision, CoversEveryPointOnceSharingBoundaries) {
     EXPECT_EQ(subs.back().last, c.compound.size() - 1);
     std::vector<int> count(c.compound.size(), 0);
     for (std::size_t s = 0; s < subs.size(); ++s) {
-      if (s > 0) EXPECT_EQ(subs[s].first, subs[s - 1].last) << "shared boundary";
+      if (s > 0) {
+        EXPECT_EQ(subs[s].first, subs[s - 1].last) << "shared boundary";
+      }
       for (std::size_t k = subs[s].first; k <= subs[s].last; ++k) ++count[k];
     }
     // Interior points: one subsection; boundaries: exactly the two they join.
@@ -56,7 +58,9 @@ TEST(SubsectionDivision, SizesWithinRangeAndHardBreaksRespected) {
       EXPECT_LE(s.num_points(), 20u);
       // Below min only when the whole span between hard breaks is that short.
       const bool whole_span = s.starts_at_hbp && s.ends_at_hbp;
-      if (!whole_span) EXPECT_GE(s.num_points(), 8u);
+      if (!whole_span) {
+        EXPECT_GE(s.num_points(), 8u);
+      }
       if (s.starts_at_hbp) {
         EXPECT_EQ(s.first, c.hbps[h]);
       }
