@@ -2,7 +2,7 @@
 // Dialect "linuxcnc": LinuxCNC G5.2/G5.3 NURBS blocks, one Bezier segment
 // per knot span, for pieces that lie in the XY plane.
 //
-// LinuxCNC semantics (see /work/shared/reference/rs274.md "Splines", and
+// LinuxCNC semantics (see shared/reference/rs274.md (project docs) "Splines", and
 // checked by running its interpreter in the tests): "G5.2 X Y P L" starts a
 // rational B-spline whose control point 0 is the current position; each
 // "X Y P" line adds a control point of weight P; L is the order (degree+1);
