@@ -157,19 +157,7 @@ int RunPreprocess(const std::vector<std::string>& positional) {
                   HbpSourceName(t.source), p.x(), p.y(), p.z());
       }
     }
-    const PreprocessStats& st = pre.stats;
-    total.num_original_points += st.num_original_points;
-    total.num_reduced_points += st.num_reduced_points;
-    total.num_simplified_points += st.num_simplified_points;
-    total.num_hbps += st.num_hbps;
-    total.num_subsections += st.num_subsections;
-    total.num_smoothed_subsections += st.num_smoothed_subsections;
-    total.num_unusable_smoothings += st.num_unusable_smoothings;
-    total.max_constraint_violation =
-        std::max(total.max_constraint_violation, st.max_constraint_violation);
-    total.hbp_time_s += st.hbp_time_s;
-    total.subsection_time_s += st.subsection_time_s;
-    total.smoothing_time_s += st.smoothing_time_s;
+    AccumulatePreprocessStats(pre.stats, &total);
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -100,14 +100,7 @@ Status RunPreprocessStage(const StageContext& context, PointMetrics* metrics) {
   std::string csv = "run,pos,index,x_mm,y_mm,z_mm,hbp_source,soft_break,subsection\n";
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const PreprocessedRun& pre = runs[r];
-    const PreprocessStats& st = pre.stats;
-    total.num_original_points += st.num_original_points;
-    total.num_reduced_points += st.num_reduced_points;
-    total.num_simplified_points += st.num_simplified_points;
-    total.num_hbps += st.num_hbps;
-    total.num_subsections += st.num_subsections;
-    total.hbp_time_s += st.hbp_time_s;
-    total.subsection_time_s += st.subsection_time_s;
+    AccumulatePreprocessStats(pre.stats, &total);
     std::vector<int> soft(pre.reduced_points.size(), 0);
     std::vector<std::size_t> sub_of(pre.reduced_points.size(), 0);
     for (std::size_t s = 0; s < pre.subsections.size(); ++s) {

@@ -63,4 +63,19 @@ PreprocessedRun PreprocessRun(const G1Run& run, const PreprocessOptions& options
   return out;
 }
 
+void AccumulatePreprocessStats(const PreprocessStats& st, PreprocessStats* total) {
+  total->num_original_points += st.num_original_points;
+  total->num_reduced_points += st.num_reduced_points;
+  total->num_simplified_points += st.num_simplified_points;
+  total->num_hbps += st.num_hbps;
+  total->num_subsections += st.num_subsections;
+  total->num_smoothed_subsections += st.num_smoothed_subsections;
+  total->num_unusable_smoothings += st.num_unusable_smoothings;
+  total->max_constraint_violation =
+      std::max(total->max_constraint_violation, st.max_constraint_violation);
+  total->hbp_time_s += st.hbp_time_s;
+  total->subsection_time_s += st.subsection_time_s;
+  total->smoothing_time_s += st.smoothing_time_s;
+}
+
 }  // namespace tpfit

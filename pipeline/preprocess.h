@@ -44,6 +44,9 @@ struct PreprocessedRun {
   std::vector<Eigen::Vector3d> reduced_points;
 };
 
+// Adds the counts and times of `part` to `total` (max of the violations).
+void AccumulatePreprocessStats(const PreprocessStats& part, PreprocessStats* total);
+
 // CHECK-fails on invalid options (validate them at the boundary).
 PreprocessedRun PreprocessRun(const G1Run& run, const PreprocessOptions& options);
 
