@@ -136,6 +136,13 @@ std::vector<FitOptionBinding> MakeBindings() {
                      FIELD(prefit.fit.bend_weight)));
   t.push_back(Double("prefit.torsion_weight", 0.0, 1e6, "pre-fit torsion(-proxy) energy weight",
                      FIELD(prefit.fit.torsion_weight)));
+  t.push_back(Int("prefit.foot_point_rounds", 0, 100,
+                  "pre-fit: re-projection + refit rounds per attempt",
+                  FIELD(prefit.fit.foot_point_rounds)));
+  t.push_back(Double("prefit.min_round_improvement", 0.0, 0.99,
+                     "pre-fit: end the rounds when one lowers the largest residual by less "
+                     "than this fraction",
+                     FIELD(prefit.fit.min_round_improvement)));
   t.push_back(Double("resample.samples_per_point", 0.05, 20.0, "samples per data point",
                      FIELD(resample.samples_per_point)));
   t.push_back(Int("resample.min_samples", 4, 100000, "least samples per subsection",
@@ -155,6 +162,13 @@ std::vector<FitOptionBinding> MakeBindings() {
                                     {"alternating", "free"},
                                     {FootPointMode::kAlternating, FootPointMode::kFreeParameters},
                                     FIELD(c2_fit.fit.foot_point_mode)));
+  t.push_back(Int("fit.foot_point_rounds", 0, 100,
+                  "C2 fit: re-projection + refit rounds per knot vector",
+                  FIELD(c2_fit.fit.foot_point_rounds)));
+  t.push_back(Double("fit.min_round_improvement", 0.0, 0.99,
+                     "C2 fit: end the rounds when one lowers the largest residual by less "
+                     "than this fraction",
+                     FIELD(c2_fit.fit.min_round_improvement)));
   t.push_back(Int("fit.max_control_points", 4, 100000, "control point cap per subsection",
                   FIELD(c2_fit.max_control_points)));
   t.push_back(Int("soft_break_tangent_window", 0, 1000,

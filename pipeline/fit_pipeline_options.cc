@@ -9,6 +9,10 @@ ControlPointFitOptions DefaultPipelineFitOptions() {
   o.stretch_weight = 0.0;
   o.bend_weight = 0.1;
   o.torsion_weight = 0.0;
+  // Alternation converges linearly; a round that lowers the worst residual
+  // by under 5 % rarely changes a knot decision (mb31 at 0.01 mm: +0.3 %
+  // control points, a fifth less fit time).
+  o.min_round_improvement = 0.05;
   return o;
 }
 

@@ -29,8 +29,11 @@ std::optional<BSplineCurve> Prefit(const PrefitOptions& options, const Subsectio
   fit.start_tangent = input.start_tangent;
   fit.end_tangent = input.end_tangent;
   const double length = CumulativeChordLength(data).back();
-  const ControlPointFitOutput out =
-      FitControlPoints(WithScaledEnergyWeights(options.fit, tolerance_mm, length), fit);
+  ControlPointFitOptions fit_options = WithScaledEnergyWeights(options.fit, tolerance_mm, length);
+  // The caller accepts B-Spline0 within its share of the tolerance: rounds
+  // beyond that change nothing it decides.
+  fit_options.target_residual_mm = options.tolerance_share * tolerance_mm;
+  const ControlPointFitOutput out = FitControlPoints(fit_options, fit);
   if (!out.usable) return std::nullopt;
   return out.curve;
 }

@@ -122,6 +122,7 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     }
     fit_options = WithScaledEnergyWeights(options_.fit, request.tolerance_mm, length);
   }
+  if (options_.stop_rounds_at_tolerance) fit_options.target_residual_mm = request.tolerance_mm;
   for (int round = 1;; ++round) {
     ControlPointFitOutput fit = FitControlPoints(fit_options, input);
     result.iterations = round;

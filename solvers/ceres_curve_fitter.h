@@ -41,6 +41,10 @@ struct CeresCurveFitterOptions {
   // by tolerance^2 / L^(2k) per request (solvers/energy_weight_scaling.h),
   // L the chord length of the request's points. Off: raw weights.
   bool scale_energy_weights = false;
+  // End the foot-point rounds of a knot vector as soon as every point is
+  // within the request's tolerance (fit.target_residual_mm = tolerance): the
+  // knot vector is accepted then whatever further rounds would do.
+  bool stop_rounds_at_tolerance = true;
 
   bool IsValid(std::string* why) const;
 };

@@ -1,6 +1,8 @@
 #include "solvers/control_point_fit.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "geometry/bspline_kernel.h"
@@ -102,7 +104,12 @@ void Solve(FitState* state, bool free_parameters) {
   solver.linear_solver_type = ResolveLinearSolver(o, state->num_control_points, free_parameters);
   solver.max_num_iterations =
       free_parameters ? o.free_parameter_max_iterations : o.fixed_parameter_max_iterations;
-  if (!free_parameters) solver.initial_trust_region_radius = 1e16;
+  if (!free_parameters) {
+    solver.initial_trust_region_radius = 1e16;
+    // With that radius the damping is negligible, and the column scaling it
+    // would shape only costs time.
+    solver.jacobi_scaling = false;
+  }
   solver.function_tolerance =
       free_parameters ? o.free_parameter_function_tolerance : o.function_tolerance;
   solver.gradient_tolerance = o.gradient_tolerance;
@@ -152,6 +159,12 @@ void InitialiseControlPoints(FitState* state) {
     const double handle = length * (k[n + 2] - k[n - 1]) / 3.0;
     Eigen::Map<Eigen::Vector3d>(state->Block(n - 2)) = b - handle * *in.end_tangent;
   }
+}
+
+double MaxOf(const std::vector<double>& values) {
+  double worst = 0.0;
+  for (double v : values) worst = std::max(worst, v);
+  return worst;
 }
 
 std::string CheckInput(const ControlPointFitInput& in) {
@@ -205,26 +218,31 @@ ControlPointFitOutput FitControlPoints(const ControlPointFitOptions& options,
 
   const bool free_mode = options.foot_point_mode == FootPointMode::kFreeParameters;
   Solve(&state, /*free_parameters=*/false);
-  for (int round = 0; round < options.foot_point_rounds; ++round) {
-    ReprojectParameters(CurrentCurve(state), input.points, options.projection, &state.parameters,
-                        nullptr);
-    Solve(&state, free_mode);
+  if (options.foot_point_rounds > 0) {
+    double previous_max = std::numeric_limits<double>::infinity();
+    for (int round = 0;; ++round) {
+      ReprojectParameters(CurrentCurve(state), input.points, options.projection,
+                          &state.parameters, &out.residuals_mm);
+      const double max_residual = MaxOf(out.residuals_mm);
+      const bool on_target =
+          options.target_residual_mm > 0.0 && max_residual <= options.target_residual_mm;
+      const bool stalled = options.min_round_improvement > 0.0 &&
+                           max_residual > (1.0 - options.min_round_improvement) * previous_max;
+      if (round == options.foot_point_rounds || on_target || stalled) break;
+      previous_max = max_residual;
+      Solve(&state, free_mode);
+    }
+  } else {
+    out.residuals_mm.resize(input.points.size());
+    for (std::size_t i = 0; i < input.points.size(); ++i) {
+      out.residuals_mm[i] = (CurrentCurve(state).Evaluate(state.parameters[i]) - input.points[i]).norm();
+    }
   }
   out.curve = CurrentCurve(state);
   out.last_summary = state.summary;
   out.solver_iterations = state.iterations;
-  if (options.foot_point_rounds > 0) {
-    ReprojectParameters(out.curve, input.points, options.projection, &state.parameters,
-                        &out.residuals_mm);
-  } else {
-    out.residuals_mm.resize(input.points.size());
-    for (std::size_t i = 0; i < input.points.size(); ++i) {
-      out.residuals_mm[i] = (out.curve.Evaluate(state.parameters[i]) - input.points[i]).norm();
-    }
-  }
   out.parameters = std::move(state.parameters);
-  out.max_residual_mm = 0.0;
-  for (double r : out.residuals_mm) out.max_residual_mm = std::max(out.max_residual_mm, r);
+  out.max_residual_mm = MaxOf(out.residuals_mm);
 
   if (!out.last_summary.IsSolutionUsable()) {
     out.message = "Ceres: " + out.last_summary.message;

@@ -34,10 +34,12 @@ enum class FootPointMode {
 };
 
 enum class LinearSolverChoice {
-  // DENSE_QR for at most auto_dense_max_control_points control points with u
-  // fixed; SPARSE_NORMAL_CHOLESKY (SuiteSparse) above that or whenever the
-  // u_i are free (one extra block per point). DENSE_QR if SuiteSparse is
-  // missing.
+  // DENSE_NORMAL_CHOLESKY for at most auto_dense_max_control_points control
+  // points with u fixed (half the time of DENSE_QR on the corpus'
+  // subsections; the energy term keeps the normal equations well
+  // conditioned); SPARSE_NORMAL_CHOLESKY (SuiteSparse) above that or
+  // whenever the u_i are free (one extra block per point), DENSE_QR then if
+  // SuiteSparse is missing.
   kAuto,
   kDenseQr,
   kDenseNormalCholesky,
@@ -61,6 +63,13 @@ struct ControlPointFitOptions {
   // kFreeParameters: rounds of (re-project, free-u solve) after the first
   // fixed-u fit; at least 1 is needed for free parameters to take effect.
   int foot_point_rounds = 3;
+  // Early ends of the rounds (both off at 0). The rounds stop once every
+  // re-projected residual is at most target_residual_mm (a tolerance-driven
+  // caller is done then), or when a round lowers the largest residual by
+  // less than min_round_improvement of it (the alternation has stalled: it
+  // converges linearly, and further rounds do not change a verdict).
+  double target_residual_mm = 0.0;
+  double min_round_improvement = 0.0;  // fraction in [0, 1)
   NewtonProjectionOptions projection;
 
   LinearSolverChoice linear_solver = LinearSolverChoice::kAuto;
@@ -69,7 +78,7 @@ struct ControlPointFitOptions {
   // A fixed-u problem is linear: with a huge initial trust region the first
   // Levenberg-Marquardt step is the Gauss-Newton solution, the second only
   // confirms convergence.
-  int fixed_parameter_max_iterations = 3;  // Ceres iterations per fixed-u solve
+  int fixed_parameter_max_iterations = 1;  // Ceres iterations per fixed-u solve
   int free_parameter_max_iterations = 50;  // Ceres iterations per free-u solve
   double function_tolerance = 1e-14;       // relative cost change (Ceres), fixed-u solves
   // Relative cost change ending a free-u solve (Ceres): the nonlinear solve

@@ -14,6 +14,12 @@ bool ControlPointFitOptions::IsValid(std::string* why) const {
   if (!weight_ok(bend_weight)) return fail("bend_weight must be finite and >= 0");
   if (!weight_ok(torsion_weight)) return fail("torsion_weight must be finite and >= 0");
   if (foot_point_rounds < 0) return fail("foot_point_rounds < 0");
+  if (!(target_residual_mm >= 0.0) || !std::isfinite(target_residual_mm)) {
+    return fail("target_residual_mm must be finite and >= 0");
+  }
+  if (!(min_round_improvement >= 0.0 && min_round_improvement < 1.0)) {
+    return fail("min_round_improvement must be in [0, 1)");
+  }
   std::string projection_why;
   if (!projection.IsValid(&projection_why)) return fail("projection: " + projection_why);
   if (auto_dense_max_control_points < 4) return fail("auto_dense_max_control_points < 4");
@@ -40,10 +46,10 @@ ceres::LinearSolverType ResolveLinearSolver(const ControlPointFitOptions& option
       break;
   }
   const bool large = free_parameters || num_control_points > options.auto_dense_max_control_points;
-  if (large && ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
-    return ceres::SPARSE_NORMAL_CHOLESKY;
-  }
-  return ceres::DENSE_QR;
+  if (!large) return ceres::DENSE_NORMAL_CHOLESKY;
+  return ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
+             ? ceres::SPARSE_NORMAL_CHOLESKY
+             : ceres::DENSE_QR;
 }
 
 }  // namespace tpfit

@@ -192,9 +192,59 @@ TEST(FitControlPoints, LinearSolversAgreeOnTheSameProblem) {
   }
 }
 
-TEST(ResolveLinearSolver, AutoUsesDenseQrForSmallFixedAndSparseOtherwise) {
+// Rounds of one noisy arc with target_residual_mm / min_round_improvement
+// set; `reference` runs every round.
+struct RoundsCase {
+  ControlPointFitInput input;
+  ControlPointFitOptions all_rounds;
+  ControlPointFitOutput reference;
+  RoundsCase() {
+    input = InputFor(AddGaussianNoise(CircleArc(6.0, 2.0, 40).points, 0.002, 5),
+                     UniformCubicKnots(7));
+    all_rounds.foot_point_rounds = 6;
+    reference = FitControlPoints(all_rounds, input);
+  }
+};
+
+TEST(FitControlPoints, RoundsEndOnceEveryResidualIsOnTarget) {
+  const RoundsCase c;
+  ASSERT_TRUE(c.reference.usable) << c.reference.message;
+  ControlPointFitOptions options = c.all_rounds;
+  // A target the first fit already meets: one solve, no further round.
+  options.target_residual_mm = 10.0 * c.reference.max_residual_mm;
+  const ControlPointFitOutput early = FitControlPoints(options, c.input);
+  ASSERT_TRUE(early.usable) << early.message;
+  EXPECT_LT(early.solver_iterations, c.reference.solver_iterations);
+  EXPECT_LE(early.max_residual_mm, options.target_residual_mm);
+  // The reported residuals are those of the returned curve at its u_i.
+  for (std::size_t i = 0; i < c.input.points.size(); ++i) {
+    EXPECT_NEAR((early.curve.Evaluate(early.parameters[i]) - c.input.points[i]).norm(),
+                early.residuals_mm[i], 1e-12);
+  }
+  // An unreachable target changes nothing.
+  options.target_residual_mm = 1e-9;
+  const ControlPointFitOutput all = FitControlPoints(options, c.input);
+  EXPECT_EQ(all.solver_iterations, c.reference.solver_iterations);
+  EXPECT_DOUBLE_EQ(all.max_residual_mm, c.reference.max_residual_mm);
+}
+
+TEST(FitControlPoints, RoundsEndWhenTheLargestResidualStopsFalling) {
+  const RoundsCase c;
+  ASSERT_TRUE(c.reference.usable) << c.reference.message;
+  ControlPointFitOptions options = c.all_rounds;
+  options.min_round_improvement = 0.99;  // any round short of a 100x drop has stalled
+  const ControlPointFitOutput stalled = FitControlPoints(options, c.input);
+  ASSERT_TRUE(stalled.usable) << stalled.message;
+  EXPECT_LT(stalled.solver_iterations, c.reference.solver_iterations);
+  // Stopping early cannot beat running every round by much: alternating
+  // lowers the cost monotonically, so the full run is at least as good up
+  // to the max-versus-sum difference.
+  EXPECT_GE(stalled.max_residual_mm, 0.5 * c.reference.max_residual_mm);
+}
+
+TEST(ResolveLinearSolver, AutoUsesDenseNormalCholeskyForSmallFixedAndSparseOtherwise) {
   ControlPointFitOptions options;
-  EXPECT_EQ(ResolveLinearSolver(options, 10, false), ceres::DENSE_QR);
+  EXPECT_EQ(ResolveLinearSolver(options, 10, false), ceres::DENSE_NORMAL_CHOLESKY);
   if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
     EXPECT_EQ(ResolveLinearSolver(options, 61, false), ceres::SPARSE_NORMAL_CHOLESKY);
     EXPECT_EQ(ResolveLinearSolver(options, 10, true), ceres::SPARSE_NORMAL_CHOLESKY);
