@@ -39,6 +39,7 @@ int Fail(const Status& s) {
 int RunEval(const std::vector<std::string>& positional) {
   if (positional.size() != 1) return UsageError(kVerb, "expected one G-code FILE");
   EvaluationOptions options;
+  options.threads = FLAGS_threads;
   options.tolerance_mm = FLAGS_tolerance;
   options.corner_angle_rad = FLAGS_corner_angle_deg * M_PI / 180.0;
   options.c2_factor = FLAGS_c2_factor;

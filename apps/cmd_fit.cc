@@ -12,6 +12,7 @@
 #include "apps/common_flags.h"
 #include "apps/fit_artifacts.h"
 #include "base/atomic_file.h"
+#include "base/parallel_for.h"
 #include "evaluation/tolerance_estimate.h"
 #include "experiments/fit_option_table.h"
 #include "io/gcode_reader.h"
@@ -135,27 +136,36 @@ int RunFit(const std::vector<std::string>& args) {
   report.violations_allowed = FLAGS_allow_violations;
   report.input_g1_moves = toolpath.TotalG1Moves();
   report.total_check.tolerance_mm = options.tolerance_mm;
+  // Each replaced run's output lines and certificate, built in parallel;
+  // merged in run order below, so nothing depends on the thread count.
+  std::vector<char> replace_run(toolpath.runs.size(), 0);
+  for (std::size_t r = 0; r < toolpath.runs.size(); ++r) {
+    bool any_cubic = false;
+    for (const FittedPiece& p : fit.runs[r].pieces) any_cubic |= p.curve.degree >= 2;
+    replace_run[r] =
+        any_cubic && toolpath.runs[r].num_moves() >= static_cast<std::size_t>(FLAGS_min_run_moves);
+  }
+  std::vector<RunOutput> outputs(toolpath.runs.size());
+  std::vector<Status> statuses(toolpath.runs.size());
+  ParallelFor(toolpath.runs.size(), options.threads, [&](std::size_t r) {
+    if (replace_run[r]) {
+      statuses[r] = BuildRunOutput(program, r, fit.runs[r], options, dialect_options, &outputs[r]);
+    }
+  });
   RunLineReplacements replacements;
   for (std::size_t r = 0; r < toolpath.runs.size(); ++r) {
-    const RunFitResult& run_fit = fit.runs[r];
-    bool any_cubic = false;
-    for (const FittedPiece& p : run_fit.pieces) any_cubic |= p.curve.degree >= 2;
-    const bool replace =
-        any_cubic && toolpath.runs[r].num_moves() >= static_cast<std::size_t>(FLAGS_min_run_moves);
-    report.run_replaced.push_back(replace);
-    if (!replace) {
+    report.run_replaced.push_back(replace_run[r] != 0);
+    if (!replace_run[r]) {
       report.run_checks.push_back(ToleranceCheck{options.tolerance_mm});
       continue;
     }
-    RunOutput out;
-    if (Status s = BuildRunOutput(program, r, run_fit, options, dialect_options, &out); !s.ok()) {
-      return Fail(s);
-    }
-    report.run_checks.push_back(out.check);
-    MergeToleranceCheck(out.check, &report.total_check);
-    report.output_lines += out.lines.size();
-    replacements[r] = std::move(out.lines);
+    if (!statuses[r].ok()) return Fail(statuses[r]);
+    report.run_checks.push_back(outputs[r].check);
+    MergeToleranceCheck(outputs[r].check, &report.total_check);
+    report.output_lines += outputs[r].lines.size();
+    replacements[r] = std::move(outputs[r].lines);
   }
+  outputs.clear();
 
   if (report.total_check.violations > 0 && !FLAGS_allow_violations) {
     std::size_t worst_run = 0;

@@ -17,6 +17,7 @@ Status WriteFitArtifacts(const Program& program, const ToolPathFitResult& fit,
   const ToolPath& toolpath = program.toolpath;
   EvaluationOptions eval_options;
   eval_options.tolerance_mm = options.tolerance_mm;
+  eval_options.threads = options.threads;
   const MachineLimits limits;
 
   // Input and output are evaluated on the same runs: the replaced ones (runs

@@ -21,6 +21,7 @@ bool EvaluationOptions::IsValid(std::string* why) const {
   if (!PositiveFinite(merge_distance_mm)) return Fail(why, "merge_distance_mm must be > 0");
   if (!PositiveFinite(c2_factor)) return Fail(why, "c2_factor must be > 0");
   if (c2_half_window_points < 1) return Fail(why, "c2_half_window_points must be >= 1");
+  if (threads < 0) return Fail(why, "threads must be >= 0");
   if (!NonNegativeFinite(c2_min_dkds_per_mm2)) return Fail(why, "c2_min_dkds_per_mm2 must be >= 0");
   if (!NonNegativeFinite(min_curvature_per_mm)) return Fail(why, "min_curvature_per_mm must be >= 0");
   if (!NonNegativeFinite(inflexion_window_mm)) return Fail(why, "inflexion_window_mm must be >= 0");

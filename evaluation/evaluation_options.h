@@ -55,6 +55,10 @@ struct EvaluationOptions {
   // 1e-4/mm: the jump from straight to a 10 m radius.
   double knot_curvature_jump_per_mm = 1e-4;
 
+  // Worker threads for the per-run work (0: all cores). Runs are evaluated
+  // independently and stored by index: results do not depend on it.
+  int threads = 0;
+
   bool IsValid(std::string* why) const;
 };
 

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
+#include "base/parallel_for.h"
 #include "evaluation/polyline_differentials.h"
 #include "geometry/polyline.h"
 
@@ -28,6 +30,28 @@ struct Box {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
+  void Merge(const Box& other) {  // an empty box (lo > hi) adds nothing
+    lo = lo.cwiseMin(other.lo);
+    hi = hi.cwiseMax(other.hi);
+  }
+};
+
+// Reports (done, total) from worker threads, one call at a time.
+class ProgressCounter {
+ public:
+  ProgressCounter(const EvaluationProgress& progress, std::size_t total)
+      : progress_(progress), total_(total) {}
+  void OneDone() {
+    if (!progress_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    progress_(++done_, total_);
+  }
+
+ private:
+  const EvaluationProgress& progress_;
+  const std::size_t total_;
+  std::size_t done_ = 0;
+  std::mutex mutex_;
 };
 
 // Index of the station whose arc length is closest to s_mm.
@@ -104,10 +128,11 @@ PathEvaluation EvaluateToolPath(const ToolPath& path, const EvaluationOptions& o
   }
   out.bounding_box_diagonal_mm = Diagonal(box.lo, box.hi);
   out.thresholds = DeriveInflexionThresholds(options, out.bounding_box_diagonal_mm);
-  std::vector<PathMetrics> metrics;
-  for (std::size_t r = 0; r < path.runs.size(); ++r) {
+  out.runs.resize(path.runs.size());
+  ProgressCounter counter(progress, path.runs.size());
+  ParallelFor(path.runs.size(), options.threads, [&](std::size_t r) {
     const G1Run& run = path.runs[r];
-    EvaluatedRun ev;
+    EvaluatedRun& ev = out.runs[r];
     ev.run_index = r;
     const std::vector<std::size_t> kept = ReducePoints(run.points_mm, options.merge_distance_mm);
     ev.samples = ComputePolylineDifferentials(Gather(run.points_mm, kept), options.min_curvature_per_mm);
@@ -122,10 +147,10 @@ PathEvaluation EvaluateToolPath(const ToolPath& path, const EvaluationOptions& o
     }
     ev.metrics.cycle_time_s = EstimatePolylineCycleTime(run.points_mm, run.feed_mm_per_min, limits);
     ClassifyRun(options, out.thresholds, extra, &ev);
-    metrics.push_back(ev.metrics);
-    out.runs.push_back(std::move(ev));
-    if (progress) progress(r + 1, path.runs.size());
-  }
+    counter.OneDone();
+  });
+  std::vector<PathMetrics> metrics;
+  for (const EvaluatedRun& ev : out.runs) metrics.push_back(ev.metrics);
   out.total = CombineMetrics(metrics);
   return out;
 }
@@ -151,8 +176,11 @@ PathEvaluation EvaluateSplinePath(const std::vector<SplinePiece>& pieces,
     if (i == 0 || pieces[i].run_index != pieces[i - 1].run_index) groups.push_back({i, i});
     groups.back().second = i + 1;
   }
-  for (const auto& [begin, end] : groups) {
-    EvaluatedRun ev;
+  out.runs.resize(groups.size());
+  std::vector<Box> boxes(groups.size());
+  ParallelFor(groups.size(), options.threads, [&](std::size_t g) {
+    const auto [begin, end] = groups[g];
+    EvaluatedRun& ev = out.runs[g];
     ev.run_index = pieces[begin].run_index;
     std::vector<BSplineCurve> curves;
     std::vector<double> feeds;
@@ -162,20 +190,21 @@ PathEvaluation EvaluateSplinePath(const std::vector<SplinePiece>& pieces,
     }
     ev.samples = ComputeSplineDifferentials(curves, options);
     for (std::size_t& c : ev.samples.source_index) c += begin;
-    for (const Eigen::Vector3d& p : ev.samples.points_mm) box.Add(p);
+    for (const Eigen::Vector3d& p : ev.samples.points_mm) boxes[g].Add(p);
     ev.knot_jumps = MeasureKnotJumps(curves);
     for (KnotJump& j : ev.knot_jumps) j.curve += begin;
     ev.metrics.cycle_time_s = EstimateSplineCycleTime(curves, feeds, limits);
-    out.runs.push_back(std::move(ev));
-  }
+  });
+  for (const Box& b : boxes) box.Merge(b);
   out.bounding_box_diagonal_mm = Diagonal(box.lo, box.hi);
   out.thresholds = DeriveInflexionThresholds(options, out.bounding_box_diagonal_mm);
-  std::vector<PathMetrics> metrics;
-  for (std::size_t r = 0; r < out.runs.size(); ++r) {
+  ProgressCounter counter(progress, out.runs.size());
+  ParallelFor(out.runs.size(), options.threads, [&](std::size_t r) {
     ClassifyRun(options, out.thresholds, {}, &out.runs[r]);
-    metrics.push_back(out.runs[r].metrics);
-    if (progress) progress(r + 1, out.runs.size());
-  }
+    counter.OneDone();
+  });
+  std::vector<PathMetrics> metrics;
+  for (const EvaluatedRun& ev : out.runs) metrics.push_back(ev.metrics);
   out.total = CombineMetrics(metrics);
   return out;
 }

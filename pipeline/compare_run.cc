@@ -7,6 +7,7 @@
 #include <mutex>
 #include <set>
 
+#include "base/parallel_for.h"
 #include "pipeline/fit_output.h"
 #include "pipeline/fitter_factory.h"
 #include "pipeline/run_fit.h"

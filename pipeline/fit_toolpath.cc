@@ -3,31 +3,13 @@
 #include <glog/logging.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <mutex>
-#include <thread>
 
+#include "base/parallel_for.h"
 #include "pipeline/fitter_factory.h"
 
 namespace tpfit {
-
-void ParallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& task) {
-  int n = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  n = std::max(1, std::min<int>(n, static_cast<int>(count)));
-  if (n <= 1) {
-    for (std::size_t i = 0; i < count; ++i) task(i);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> workers;
-  for (int t = 0; t < n; ++t) {
-    workers.emplace_back([&]() {
-      for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) task(i);
-    });
-  }
-  for (std::thread& w : workers) w.join();
-}
 
 ToolPathFitResult FitToolPath(const ToolPath& toolpath, const FitPipelineOptions& options,
                               const FitProgressFn& progress) {

@@ -28,7 +28,4 @@ using FitProgressFn = std::function<void(std::size_t done, std::size_t total)>;
 ToolPathFitResult FitToolPath(const ToolPath& toolpath, const FitPipelineOptions& options,
                               const FitProgressFn& progress = nullptr);
 
-// Runs `task(i)` for i in [0, count) on `threads` workers (0: all cores).
-void ParallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& task);
-
 }  // namespace tpfit
