@@ -1,5 +1,6 @@
 #include "base/json_writer.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -60,9 +61,10 @@ JsonWriter& JsonWriter::Value(double v) {
   if (!std::isfinite(v)) {
     out_ << "null";
   } else {
+    // The text of printf's %.17g, without printf's cost.
     char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.17g", v);
-    out_ << buf;
+    const auto end = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, 17);
+    out_.write(buf, end.ptr - buf);
   }
   return *this;
 }

@@ -1,5 +1,6 @@
 #include "evaluation/evaluation_writer.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -63,9 +64,11 @@ void AppendNumber(double v, std::string* out) {
     *out += "nan";
     return;
   }
+  // Same text as printf's %.10g (the standard defines it so), several
+  // times faster: the points file has millions of numbers.
   char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.10g", v);
-  *out += buffer;
+  const auto end = std::to_chars(buffer, buffer + sizeof(buffer), v, std::chars_format::general, 10);
+  out->append(buffer, end.ptr);
 }
 
 }  // namespace

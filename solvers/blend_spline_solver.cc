@@ -142,7 +142,7 @@ BlendSplineSolution SolveBlendSpline(const BlendOptions& options, const BlendSpl
       block[layout.InteriorBlock(layout.NumInterior() - 1)]);
 
   ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   solver.max_num_iterations = options.max_inner_iterations;
   solver.logging_type = ceres::SILENT;
   solver.num_threads = 1;
