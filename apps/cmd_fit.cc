@@ -12,7 +12,6 @@
 #include "apps/common_flags.h"
 #include "apps/fit_artifacts.h"
 #include "base/atomic_file.h"
-#include "base/parallel_for.h"
 #include "evaluation/tolerance_estimate.h"
 #include "experiments/fit_option_table.h"
 #include "io/gcode_reader.h"
@@ -20,6 +19,7 @@
 #include "pipeline/fit_output.h"
 #include "pipeline/fit_report.h"
 #include "pipeline/fit_toolpath.h"
+#include "pipeline/streaming_fit.h"
 
 DEFINE_string(o, "", "fit: the fitted G-code file to write");
 DEFINE_string(dialect, "g1", "fit: output dialect: g1 | sinumerik | fanuc | linuxcnc");
@@ -120,10 +120,27 @@ int RunFit(const std::vector<std::string>& args) {
   const ToolPath& toolpath = program.toolpath;
   std::cerr << "tpfit fit: " << input << ": " << toolpath.runs.size() << " G1 runs, "
             << toolpath.TotalG1Moves() << " G1 moves\n";
-  const ToolPathFitResult fit = FitToolPath(toolpath, options, [](std::size_t done, std::size_t n) {
-    if (done == n || done % 500 == 0) std::cerr << "\r  fitting spans " << done << "/" << n << std::flush;
-  });
+  // Without --out nothing needs the fitted pieces once their lines are
+  // written, so the program is fitted in bounded windows of runs (flat
+  // memory); the report and the evaluation need every run's pieces.
+  WindowedFitOptions windowed;
+  windowed.min_run_moves = FLAGS_min_run_moves;
+  windowed.keep_run_fits = !FLAGS_out.empty();
+  if (windowed.keep_run_fits) windowed.window_points = 0;
+  WindowedFitResult windows;
+  if (Status s = FitProgramInWindows(program, options, dialect_options, windowed, &windows,
+                                     [](std::size_t done, std::size_t n) {
+                                       std::cerr << "\r  fitted " << done << "/" << n
+                                                 << " G1 points" << std::flush;
+                                     });
+      !s.ok()) {
+    return Fail(s);
+  }
   std::cerr << "\n";
+  ToolPathFitResult fit;
+  fit.runs = std::move(windows.run_fits);
+  fit.totals = windows.totals;
+  fit.seconds = windows.seconds;
 
   FitReportInput report;
   report.input_file = input;
@@ -135,37 +152,11 @@ int RunFit(const std::vector<std::string>& args) {
   report.fit = &fit;
   report.violations_allowed = FLAGS_allow_violations;
   report.input_g1_moves = toolpath.TotalG1Moves();
-  report.total_check.tolerance_mm = options.tolerance_mm;
-  // Each replaced run's output lines and certificate, built in parallel;
-  // merged in run order below, so nothing depends on the thread count.
-  std::vector<char> replace_run(toolpath.runs.size(), 0);
-  for (std::size_t r = 0; r < toolpath.runs.size(); ++r) {
-    bool any_cubic = false;
-    for (const FittedPiece& p : fit.runs[r].pieces) any_cubic |= p.curve.degree >= 2;
-    replace_run[r] =
-        any_cubic && toolpath.runs[r].num_moves() >= static_cast<std::size_t>(FLAGS_min_run_moves);
-  }
-  std::vector<RunOutput> outputs(toolpath.runs.size());
-  std::vector<Status> statuses(toolpath.runs.size());
-  ParallelFor(toolpath.runs.size(), options.threads, [&](std::size_t r) {
-    if (replace_run[r]) {
-      statuses[r] = BuildRunOutput(program, r, fit.runs[r], options, dialect_options, &outputs[r]);
-    }
-  });
-  RunLineReplacements replacements;
-  for (std::size_t r = 0; r < toolpath.runs.size(); ++r) {
-    report.run_replaced.push_back(replace_run[r] != 0);
-    if (!replace_run[r]) {
-      report.run_checks.push_back(ToleranceCheck{options.tolerance_mm});
-      continue;
-    }
-    if (!statuses[r].ok()) return Fail(statuses[r]);
-    report.run_checks.push_back(outputs[r].check);
-    MergeToleranceCheck(outputs[r].check, &report.total_check);
-    report.output_lines += outputs[r].lines.size();
-    replacements[r] = std::move(outputs[r].lines);
-  }
-  outputs.clear();
+  report.run_checks = std::move(windows.run_checks);
+  report.run_replaced = std::move(windows.run_replaced);
+  report.total_check = windows.total_check;
+  report.output_lines = windows.output_lines;
+  const RunLineReplacements replacements = std::move(windows.replacements);
 
   if (report.total_check.violations > 0 && !FLAGS_allow_violations) {
     std::size_t worst_run = 0;

@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "base/parallel_for.h"
 #include "pipeline/fit_output.h"
 #include "pipeline/fit_toolpath.h"
 
@@ -29,27 +30,37 @@ Status FitWindow(const Program& program, std::size_t first, std::size_t last,
   ToolPathFitResult fit = FitToolPath(window, options);
   window.runs.clear();
   AccumulateStats(fit.totals, &result->totals);
-  for (std::size_t w = 0; w < fit.runs.size(); ++w) {
+  const std::size_t count = fit.runs.size();
+  std::vector<char> replace(count, 0);
+  for (std::size_t w = 0; w < count; ++w) {
+    bool any_cubic = false;
+    for (const FittedPiece& p : fit.runs[w].pieces) any_cubic |= p.curve.degree >= 2;
+    replace[w] = any_cubic && program.toolpath.runs[first + w].num_moves() >=
+                                  static_cast<std::size_t>(windowed.min_run_moves);
+  }
+  // Outputs and certificates in parallel; folded in run order below.
+  std::vector<RunOutput> outputs(count);
+  std::vector<Status> statuses(count);
+  ParallelFor(count, options.threads, [&](std::size_t w) {
+    if (!replace[w]) return;
+    statuses[w] = BuildRunOutput(program, first + w, fit.runs[w], options, dialect, &outputs[w]);
+    // Release the pieces as soon as they are written, unless kept.
+    if (!windowed.keep_run_fits) std::vector<FittedPiece>().swap(fit.runs[w].pieces);
+  });
+  for (std::size_t w = 0; w < count; ++w) {
     const std::size_t r = first + w;
-    RunFitResult& run_fit = fit.runs[w];
-    for (const std::string& note : run_fit.notes) {
+    for (const std::string& note : fit.runs[w].notes) {
       result->notes.push_back("run " + std::to_string(r) + ": " + note);
     }
-    bool any_cubic = false;
-    for (const FittedPiece& p : run_fit.pieces) any_cubic |= p.curve.degree >= 2;
-    const bool replace =
-        any_cubic && program.toolpath.runs[r].num_moves() >=
-                         static_cast<std::size_t>(windowed.min_run_moves);
-    result->run_replaced[r] = replace;
+    if (windowed.keep_run_fits) result->run_fits[r] = std::move(fit.runs[w]);
+    result->run_replaced[r] = replace[w] != 0;
     result->run_checks[r] = ToleranceCheck{options.tolerance_mm};
-    if (!replace) continue;
-    RunOutput out;
-    if (Status s = BuildRunOutput(program, r, run_fit, options, dialect, &out); !s.ok()) return s;
-    run_fit = RunFitResult();  // release the pieces as soon as they are written
-    result->run_checks[r] = out.check;
-    MergeToleranceCheck(out.check, &result->total_check);
-    result->output_lines += out.lines.size();
-    result->replacements[r] = std::move(out.lines);
+    if (!replace[w]) continue;
+    if (!statuses[w].ok()) return statuses[w];
+    result->run_checks[r] = outputs[w].check;
+    MergeToleranceCheck(outputs[w].check, &result->total_check);
+    result->output_lines += outputs[w].lines.size();
+    result->replacements[r] = std::move(outputs[w].lines);
   }
   ++result->windows;
   return Status::Ok();
@@ -59,7 +70,8 @@ Status FitWindow(const Program& program, std::size_t first, std::size_t last,
 
 Status FitProgramInWindows(const Program& program, const FitPipelineOptions& options,
                            const SplineDialectOptions& dialect,
-                           const WindowedFitOptions& windowed, WindowedFitResult* result) {
+                           const WindowedFitOptions& windowed, WindowedFitResult* result,
+                           const std::function<void(std::size_t, std::size_t)>& progress) {
   std::string why;
   CHECK(options.IsValid(&why)) << why;
   CHECK(windowed.IsValid(&why)) << why;
@@ -68,11 +80,16 @@ Status FitProgramInWindows(const Program& program, const FitPipelineOptions& opt
   const std::vector<G1Run>& runs = program.toolpath.runs;
   result->run_replaced.assign(runs.size(), false);
   result->run_checks.assign(runs.size(), ToleranceCheck{options.tolerance_mm});
+  if (windowed.keep_run_fits) result->run_fits.resize(runs.size());
   result->total_check.tolerance_mm = options.tolerance_mm;
+  std::size_t total_points = 0;
+  for (const G1Run& run : runs) total_points += run.points_mm.size();
   std::size_t first = 0;
   std::size_t points = 0;
+  std::size_t done = 0;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     points += runs[r].points_mm.size();
+    done += runs[r].points_mm.size();
     const bool full = windowed.window_points > 0 && points >= windowed.window_points;
     if (full || r + 1 == runs.size()) {
       if (Status s = FitWindow(program, first, r + 1, options, dialect, windowed, result);
@@ -81,6 +98,7 @@ Status FitProgramInWindows(const Program& program, const FitPipelineOptions& opt
       }
       first = r + 1;
       points = 0;
+      if (progress) progress(done, total_points);
     }
   }
   result->seconds =

@@ -3,8 +3,8 @@
 // runs: runs are taken in path order until a window holds window_points
 // G1 points (a run is never split), the window is fitted in parallel
 // (FitToolPath), each of its runs is turned into dialect lines and checked
-// against the tolerance (BuildRunOutput), and only the lines and the checks
-// are kept: the plans, span results, pieces and output geometry of a window
+// against the tolerance (BuildRunOutput, in parallel over the window's
+// runs), and only the lines and the checks are kept: the plans, span results, pieces and output geometry of a window
 // are released before the next one starts. The result does not depend on
 // the window size (runs are independent; tested).
 //
@@ -32,6 +32,10 @@ struct WindowedFitOptions {
   std::size_t window_points = 50000;
   // Runs with fewer G1 moves than this pass through unchanged (count).
   int min_run_moves = 3;
+  // Keep every run's RunFitResult (pieces, notes, stats) in
+  // WindowedFitResult::run_fits, for reports and the evaluation; memory
+  // then grows with the file again.
+  bool keep_run_fits = false;
   bool IsValid(std::string* why) const;
 };
 
@@ -42,6 +46,7 @@ struct WindowedFitResult {
   ToleranceCheck total_check;         // over every replaced run
   RunFitStats totals;
   std::vector<std::string> notes;     // "run R: ..." fallbacks and failures
+  std::vector<RunFitResult> run_fits;  // per run when keep_run_fits, else empty
   std::size_t windows = 0;
   std::size_t output_lines = 0;
   double seconds = 0.0;               // wall time
@@ -49,10 +54,12 @@ struct WindowedFitResult {
 
 // `options` and `windowed` must be valid (CHECKed). Errors come from the
 // dialect writer.
-[[nodiscard]] Status FitProgramInWindows(const Program& program,
-                                         const FitPipelineOptions& options,
-                                         const SplineDialectOptions& dialect,
-                                         const WindowedFitOptions& windowed,
-                                         WindowedFitResult* result);
+// `progress`, if set, is called after every window with (G1 points done,
+// G1 points in all runs).
+[[nodiscard]] Status FitProgramInWindows(
+    const Program& program, const FitPipelineOptions& options,
+    const SplineDialectOptions& dialect, const WindowedFitOptions& windowed,
+    WindowedFitResult* result,
+    const std::function<void(std::size_t done, std::size_t total)>& progress = nullptr);
 
 }  // namespace tpfit

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "io/gcode_reader.h"
 #include "pipeline/fit_output.h"
@@ -25,7 +26,8 @@ Program Torus() {
   return program;
 }
 
-WindowedFitResult Fit(const Program& program, std::size_t window_points, int threads) {
+WindowedFitResult Fit(const Program& program, std::size_t window_points, int threads,
+                      bool keep_run_fits = false) {
   FitPipelineOptions options;
   options.tolerance_mm = kToleranceMm;
   options.threads = threads;
@@ -34,6 +36,7 @@ WindowedFitResult Fit(const Program& program, std::size_t window_points, int thr
   EXPECT_TRUE(d.ok()) << d.message();
   WindowedFitOptions windowed;
   windowed.window_points = window_points;
+  windowed.keep_run_fits = keep_run_fits;
   WindowedFitResult result;
   const Status s = FitProgramInWindows(program, options, dialect, windowed, &result);
   EXPECT_TRUE(s.ok()) << s.message();
@@ -82,6 +85,49 @@ TEST(StreamingFit, CertificateCoversEveryReplacedRunPoint) {
   EXPECT_EQ(r.total_check.points_checked, points);
   EXPECT_TRUE(r.total_check.passed()) << r.total_check.max_deviation_mm;
   EXPECT_LE(r.total_check.max_deviation_mm, kToleranceMm);
+}
+
+// What `tpfit fit --out` relies on: the kept pieces are the ones that were
+// written (their control points are in the lines), and keeping them changes
+// no output.
+TEST(StreamingFit, KeptRunFitsAreTheWrittenOnes) {
+  const Program program = Torus();
+  const WindowedFitResult kept = Fit(program, 0, 2, /*keep_run_fits=*/true);
+  const WindowedFitResult plain = Fit(program, 0, 2);
+  EXPECT_EQ(kept.replacements, plain.replacements);
+  EXPECT_TRUE(plain.run_fits.empty());
+  ASSERT_EQ(kept.run_fits.size(), program.toolpath.runs.size());
+  std::size_t control_points = 0;
+  for (std::size_t r = 0; r < kept.run_fits.size(); ++r) {
+    if (kept.run_replaced[r]) EXPECT_FALSE(kept.run_fits[r].pieces.empty()) << r;
+    control_points += kept.run_fits[r].stats.control_points;
+  }
+  EXPECT_EQ(control_points, kept.totals.control_points);
+}
+
+TEST(StreamingFit, ProgressReachesEveryPointOncePerWindow) {
+  const Program program = Torus();
+  FitPipelineOptions options;
+  options.tolerance_mm = kToleranceMm;
+  SplineDialectOptions dialect;
+  ASSERT_TRUE(MakeDialectOptions(program, options, SplineDialect::kG1, kDecimals, &dialect).ok());
+  WindowedFitOptions windowed;
+  windowed.window_points = 500;
+  std::vector<std::size_t> done;
+  std::size_t total = 0;
+  WindowedFitResult result;
+  ASSERT_TRUE(FitProgramInWindows(program, options, dialect, windowed, &result,
+                                  [&](std::size_t d, std::size_t n) {
+                                    done.push_back(d);
+                                    total = n;
+                                  })
+                  .ok());
+  ASSERT_EQ(done.size(), result.windows);
+  for (std::size_t i = 1; i < done.size(); ++i) EXPECT_GT(done[i], done[i - 1]);
+  std::size_t points = 0;
+  for (const G1Run& run : program.toolpath.runs) points += run.points_mm.size();
+  EXPECT_EQ(total, points);
+  EXPECT_EQ(done.back(), points);
 }
 
 TEST(StreamingFit, RejectsNegativeMinRunMoves) {
