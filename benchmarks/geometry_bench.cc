@@ -8,6 +8,7 @@
 #include <random>
 
 #include "geometry/arc_length.h"
+#include "geometry/bspline_kernel.h"
 #include "geometry/point_curve_distance.h"
 #include "geometry/test_bspline_curves.h"
 #include "geometry/test_curves.h"
@@ -73,6 +74,69 @@ void BM_ArcLength(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kSpans);  // spans per second
 }
 BENCHMARK(BM_ArcLength);
+
+// Position, first and second derivative of the cubic at one parameter (the
+// call re-projection and Newton make): the four basis functions' derivatives
+// from the Cox-de Boor table, summed over the control points (arg 0), against
+// de Boor per derivative order (arg 1, what BSplineCurve::EvaluateDerivatives
+// does: it measured 2.5x faster here, so it stays).
+void BM_EvaluateDerivatives(benchmark::State& state) {
+  const BSplineCurve curve = SineWaveCurve(kSpans, kSpanLengthMm);
+  constexpr int kStations = 4096;
+  std::vector<double> u(kStations);
+  for (int i = 0; i < kStations; ++i) u[i] = (i + 0.5) / kStations * curve.EndParameter();
+  Eigen::Vector3d d[3];
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const double t = u[i++ % kStations];
+    const int span = FindSpan(curve.knots, 3, t);
+    if (state.range(0) == 0) {
+      double ders[3 * 4];
+      BasisFunctionDerivatives(curve.knots, 3, span, t, 2, ders);
+      for (int k = 0; k <= 2; ++k) {
+        d[k].setZero();
+        for (int j = 0; j < 4; ++j) d[k] += ders[4 * k + j] * curve.control_points[span - 3 + j];
+      }
+    } else {
+      EvaluateSpanDerivatives<double, Eigen::Vector3d>(curve.knots.data(), 3, span, t,
+                                                       &curve.control_points[span - 3], 2, d);
+    }
+    benchmark::DoNotOptimize(d[2]);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EvaluateDerivatives)->ArgName("de_boor")->Arg(0)->Arg(1);
+
+// The cubic basis functions and their derivatives up to `order` (what the
+// data and energy residuals precompute): BasisFunctionDerivatives (table)
+// against de Boor on the four unit control vectors. Args: order, de_boor.
+void BM_BasisFunctionDerivatives(benchmark::State& state) {
+  const std::vector<double> knots = SineWaveCurve(kSpans, kSpanLengthMm).knots;
+  const int order = static_cast<int>(state.range(0));
+  constexpr int kStations = 4096;
+  std::vector<double> u(kStations);
+  for (int i = 0; i < kStations; ++i) u[i] = (i + 0.5) / kStations * knots.back();
+  double ders[4 * 4];
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const double t = u[i++ % kStations];
+    const int span = FindSpan(knots, 3, t);
+    if (state.range(1) == 0) {
+      BasisFunctionDerivatives(knots, 3, span, t, order, ders);
+    } else {
+      for (int j = 0; j < 4; ++j) {
+        double unit[4] = {0.0, 0.0, 0.0, 0.0};
+        unit[j] = 1.0;
+        double values[4];
+        EvaluateSpanDerivatives<double, double>(knots.data(), 3, span, t, unit, order, values);
+        for (int k = 0; k <= order; ++k) ders[4 * k + j] = values[k];
+      }
+    }
+    benchmark::DoNotOptimize(ders[0]);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BasisFunctionDerivatives)->ArgNames({"order", "de_boor"})->ArgsProduct({{0, 3}, {0, 1}});
 
 }  // namespace
 }  // namespace tpfit

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "geometry/bspline_curve.h"
 #include "geometry/bspline_kernel.h"
@@ -72,6 +73,34 @@ TEST(BSplineKernel, BasisFunctionsFormAPartitionOfUnity) {
     }
     EXPECT_NEAR(sum0, 1.0, kExact);
     EXPECT_NEAR(sum1, 0.0, 1e-10);
+  }
+}
+
+// The basis table and de Boor on unit control vectors are two independent
+// routes to the same numbers, for every degree, order (also above the
+// degree) and span, on non-uniform knots with a double knot.
+TEST(BSplineKernel, BasisDerivativesAgreeWithDeBoorOnUnitControlPoints) {
+  for (int p = 1; p <= 5; ++p) {
+    std::vector<double> knots(p + 1, 0.0);
+    for (double k : {0.1, 0.35, 0.35, 0.6, 0.9}) knots.push_back(k);
+    for (int i = 0; i <= p; ++i) knots.push_back(1.0);
+    for (double u = 0.0; u <= 1.0; u += 0.0125) {
+      const int span = FindSpan(knots, p, u);
+      const int order = p + 1;
+      std::vector<double> ders((order + 1) * (p + 1));
+      BasisFunctionDerivatives(knots, p, span, u, order, ders.data());
+      for (int j = 0; j <= p; ++j) {
+        double unit[kMaxBSplineDegree + 1] = {};
+        unit[j] = 1.0;
+        double reference[kMaxBSplineDegree + 2];
+        EvaluateSpanDerivatives<double, double>(knots.data(), p, span, u, unit, order, reference);
+        for (int k = 0; k <= order; ++k) {
+          const double scale = 1.0 + std::abs(reference[k]);
+          EXPECT_NEAR(ders[k * (p + 1) + j], reference[k], 1e-9 * scale)
+              << "p " << p << " u " << u << " j " << j << " k " << k;
+        }
+      }
+    }
   }
 }
 
