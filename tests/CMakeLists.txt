@@ -10,6 +10,17 @@ foreach(dir ${test_dirs})
   endif()
   get_filename_component(module ${dir} NAME)
   file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*_test.cc)
+  if(NOT TPFIT_WITH_OCC)
+    # Without OpenCASCADE (-DTPFIT_WITH_OCC=OFF, e.g. the tsan preset) the
+    # tests that use an OCC fitter (its header or an "occ-..." name) are
+    # left out.
+    foreach(src ${srcs})
+      file(STRINGS ${src} occ_use REGEX "#include \"solvers/occ/|\"occ-")
+      if(occ_use)
+        list(REMOVE_ITEM srcs ${src})
+      endif()
+    endforeach()
+  endif()
   if(NOT srcs)
     continue()
   endif()
