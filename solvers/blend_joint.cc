@@ -73,15 +73,18 @@ BlendResult BlendJoint(const BlendOptions& options, const BlendJointInput& in) {
   right_feet[0] = in.right.StartParameter();
   left_feet[nl - 2] = left_query.Project(in.left_points[nl - 2]).parameter;
   right_feet[1] = right_query.Project(in.right_points[1]).parameter;
-  const double left_length = ArcLength(in.left, in.left.StartParameter(), in.left.EndParameter());
+  // One arc-length table per neighbour serves every trim of every attempt.
+  const ArcLengthTable left_table(in.left);
+  const ArcLengthTable right_table(in.right);
+  const double left_length = left_table.TotalLength();
   const double d0 = std::min(HalfReferenceLength(options, in.left, left_feet[nl - 2], true),
                              HalfReferenceLength(options, in.right, right_feet[1], false));
   if (!(d0 > 0.0)) {
     result.message = "no room for a blend (neighbour point at the joint); keep the G0 joint as HBP";
     return finish(result);
   }
-  const double t1_first = ParameterAtArcLength(in.left, left_length - d0);
-  const double t2_first = ParameterAtArcLength(in.right, d0);
+  const double t1_first = left_table.ParameterAt(left_length - d0);
+  const double t2_first = right_table.ParameterAt(d0);
   for (int i = nl - 2; i > 0 && left_feet[i] > t1_first; --i) {
     left_feet[i - 1] = left_query.Project(in.left_points[i - 1]).parameter;
   }
@@ -93,8 +96,8 @@ BlendResult BlendJoint(const BlendOptions& options, const BlendJointInput& in) {
   std::ostringstream log;
   for (int attempt = 0; attempt < options.max_attempts; ++attempt, d *= options.shrink_factor) {
     result.attempts = attempt + 1;
-    const double t1 = ParameterAtArcLength(in.left, left_length - d);
-    const double t2 = ParameterAtArcLength(in.right, d);
+    const double t1 = left_table.ParameterAt(left_length - d);
+    const double t2 = right_table.ParameterAt(d);
     if (!(t1 > in.left.StartParameter() && t1 < in.left.EndParameter() &&
           t2 > in.right.StartParameter() && t2 < in.right.EndParameter())) {
       log << "attempt " << attempt + 1 << ": trim parameters at the curve ends; ";
