@@ -13,9 +13,16 @@
 namespace tpfit {
 namespace {
 
+struct PrefitCurve {
+  BSplineCurve curve;
+  // max |C(u_i) - x_i| at the re-projected u_i: an upper bound of every
+  // point's distance to the curve.
+  double max_residual_mm = 0.0;
+};
+
 // B-Spline0: a C1 cubic (double interior knots) through the smoothed points,
 // ends fixed, the soft-break tangents imposed, with `target` control points.
-std::optional<BSplineCurve> Prefit(const PrefitOptions& options, const SubsectionFitInput& input,
+std::optional<PrefitCurve> Prefit(const PrefitOptions& options, const SubsectionFitInput& input,
                                    const std::vector<Eigen::Vector3d>& data, int target,
                                    double tolerance_mm) {
   // UniformCubicKnots(m) has m - 4 interior knots; doubling them gives
@@ -35,7 +42,7 @@ std::optional<BSplineCurve> Prefit(const PrefitOptions& options, const Subsectio
   fit_options.target_residual_mm = options.tolerance_share * tolerance_mm;
   const ControlPointFitOutput out = FitControlPoints(fit_options, fit);
   if (!out.usable) return std::nullopt;
-  return out.curve;
+  return PrefitCurve{out.curve, out.max_residual_mm};
 }
 
 // The smoothed points with every displacement from the original scaled by
@@ -125,10 +132,13 @@ SubsectionFitResult FitSubsection(const FitPipelineOptions& options, const Curve
     if (options.prefit.enabled && n >= 4) {
       int target = static_cast<int>(std::lround(n * options.prefit.control_points_per_point));
       for (int attempt = 0; attempt <= options.prefit.max_refinements; ++attempt, target *= 2) {
-        const std::optional<BSplineCurve> b0 =
+        const std::optional<PrefitCurve> b0 =
             Prefit(options.prefit, input, smoothed, std::min(target, n), tolerance);
-        if (b0 && MaxDeviation(*b0, smoothed) <= options.prefit.tolerance_share * tolerance) {
-          samples = ResampleByChordDeviation(*b0, ResampleCount(n, options.resample),
+        const double share = options.prefit.tolerance_share * tolerance;
+        // The fit's own residuals bound the distances from above, so the
+        // exact check is needed only when they exceed the share.
+        if (b0 && (b0->max_residual_mm <= share || MaxDeviation(b0->curve, smoothed) <= share)) {
+          samples = ResampleByChordDeviation(b0->curve, ResampleCount(n, options.resample),
                                              options.resample);
           used_share += options.prefit.tolerance_share;
           break;
