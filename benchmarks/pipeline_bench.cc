@@ -12,6 +12,8 @@
 //             Threads/<n> (mb31 at 0.01 mm)
 
 #include <benchmark/benchmark.h>
+
+#include <ctime>
 #include <glog/logging.h>
 
 #include <algorithm>
@@ -155,21 +157,27 @@ BENCHMARK(BM_Smoothing)
 // One C2 fitter on the first kFitterSubsections subsections (their reduced
 // points, ends fixed, at the pipeline's fit tolerance): the same requests for
 // every fitter, so the us/pt of "ceres" and "occ-p2b" are comparable.
-void BM_Fitter(benchmark::State& state, const std::string& name) {
+std::vector<FitRequest> FitterRequests(std::size_t* points) {
   const Prepared& p = Prepare();
   const FitPipelineOptions o = Options();
-  const std::unique_ptr<CurveFitter> fitter = MakeFitter(name, o.c2_fit);
-  CHECK(fitter != nullptr);
   std::vector<FitRequest> requests;
-  std::size_t points = 0;
+  *points = 0;
   for (std::size_t s = 0; s < p.subsections.size() && requests.size() < kFitterSubsections; ++s) {
     if (p.subsections[s].size() < 4) continue;
     FitRequest r;
     r.points = p.subsections[s];
     r.tolerance_mm = o.FitToleranceMm();
-    points += r.points.size();
+    *points += r.points.size();
     requests.push_back(std::move(r));
   }
+  return requests;
+}
+
+void BM_Fitter(benchmark::State& state, const std::string& name) {
+  const std::unique_ptr<CurveFitter> fitter = MakeFitter(name, Options().c2_fit);
+  CHECK(fitter != nullptr);
+  std::size_t points = 0;
+  const std::vector<FitRequest> requests = FitterRequests(&points);
   std::size_t usable = 0;
   for (auto _ : state) {
     usable = 0;
@@ -179,6 +187,43 @@ void BM_Fitter(benchmark::State& state, const std::string& name) {
   state.SetLabel(name + ", " + std::to_string(requests.size()) + " subsections, " +
                  std::to_string(usable) + " usable");
 }
+
+// The ratio in one loop: "ceres" and "occ-p2b" take turns on the
+// same requests every iteration, so load changes on a shared machine hit
+// both alike. Counters: thread CPU us per point of each and their ratio.
+void BM_FitterRatio(benchmark::State& state) {
+  const FitPipelineOptions o = Options();
+  const std::unique_ptr<CurveFitter> ceres = MakeFitter("ceres", o.c2_fit);
+  const std::unique_ptr<CurveFitter> p2b = MakeFitter("occ-p2b", o.c2_fit);
+  if (p2b == nullptr) {
+    state.SkipWithError("built without OpenCASCADE");
+    return;
+  }
+  std::size_t points = 0;
+  const std::vector<FitRequest> requests = FitterRequests(&points);
+  const auto thread_cpu = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  };
+  double ceres_s = 0.0;
+  double p2b_s = 0.0;
+  for (auto _ : state) {
+    const double t0 = thread_cpu();
+    for (const FitRequest& r : requests) benchmark::DoNotOptimize(ceres->Fit(r).usable);
+    const double t1 = thread_cpu();
+    for (const FitRequest& r : requests) benchmark::DoNotOptimize(p2b->Fit(r).usable);
+    ceres_s += t1 - t0;
+    p2b_s += thread_cpu() - t1;
+  }
+  const double total = static_cast<double>(points) * state.iterations();
+  state.counters["ceres_us/pt"] = 1e6 * ceres_s / total;
+  state.counters["p2b_us/pt"] = 1e6 * p2b_s / total;
+  state.counters["ceres/p2b"] = ceres_s / p2b_s;
+  state.SetLabel(std::to_string(requests.size()) + " subsections, " + std::to_string(points) +
+                 " points");
+}
+BENCHMARK(BM_FitterRatio)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_Blend(benchmark::State& state) {
   const Prepared& p = Prepare();
@@ -296,8 +341,7 @@ void EndToEnd(benchmark::State& state, const std::string& file, double tolerance
 void RegisterAll() {
   for (const std::string& name : FitterNames()) {
     benchmark::RegisterBenchmark(("BM_Fitter/" + name).c_str(), BM_Fitter, name)
-        ->Unit(benchmark::kMillisecond)
-        ->Iterations(1);
+        ->Unit(benchmark::kMillisecond);
   }
   const char* const files[] = {"gsender_mb31_relief_raster.nc",
                                "linuxcnc_stellabee_raster_finish_inch.ngc",
