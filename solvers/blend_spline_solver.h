@@ -3,7 +3,7 @@
 // from P_t1 to P_t2 that matches each neighbour's position, unit tangent and
 // curvature vector k N at its ends (true G2, READING_NOTES point 8), fitted
 // to the joint P_i and the original points it spans, with a bend fairing
-// term. A tiny Ceres problem (n = num_spans + 3 control points, DENSE_QR):
+// term. A tiny Ceres problem (n = num_spans + 3 control points, DENSE_NORMAL_CHOLESKY):
 //  * position: end control points are blocks held constant;
 //  * tangent line: Q_1 = Q_0 + a T_s, Q_{n-2} = Q_{n-1} - b T_e with scalar
 //    blocks a, b bounded below (problems/blend_control_layout.h);
