@@ -45,7 +45,12 @@ BENCHMARK(BM_ScalingEndToEnd)
     ->Range(1000, 1000000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
-    ->Iterations(1);
+    ->Iterations(1)
+    // The first run of a process also pays one-time costs (first-touch page
+    // faults, lazy library set-up: 44 against 25 CPU us/pt at 10^3 moves);
+    // the median of three keeps them out of the per-point cost.
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 }  // namespace tpfit
