@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <random>
 
 #include "geometry/arc_length.h"
@@ -112,7 +113,7 @@ BENCHMARK(BM_EvaluateDerivatives)->ArgName("de_boor")->Arg(0)->Arg(1);
 // against de Boor on the four unit control vectors. Args: order, de_boor.
 void BM_BasisFunctionDerivatives(benchmark::State& state) {
   const std::vector<double> knots = SineWaveCurve(kSpans, kSpanLengthMm).knots;
-  const int order = static_cast<int>(state.range(0));
+  const int order = std::min(3, static_cast<int>(state.range(0)));  // the cubic's orders
   constexpr int kStations = 4096;
   std::vector<double> u(kStations);
   for (int i = 0; i < kStations; ++i) u[i] = (i + 0.5) / kStations * knots.back();
@@ -127,7 +128,7 @@ void BM_BasisFunctionDerivatives(benchmark::State& state) {
       for (int j = 0; j < 4; ++j) {
         double unit[4] = {0.0, 0.0, 0.0, 0.0};
         unit[j] = 1.0;
-        double values[4];
+        double values[kMaxBSplineDegree + 2];  // room for any order the kernel may write
         EvaluateSpanDerivatives<double, double>(knots.data(), 3, span, t, unit, order, values);
         for (int k = 0; k <= order; ++k) ders[4 * k + j] = values[k];
       }

@@ -99,7 +99,9 @@ TEST(StreamingFit, KeptRunFitsAreTheWrittenOnes) {
   ASSERT_EQ(kept.run_fits.size(), program.toolpath.runs.size());
   std::size_t control_points = 0;
   for (std::size_t r = 0; r < kept.run_fits.size(); ++r) {
-    if (kept.run_replaced[r]) EXPECT_FALSE(kept.run_fits[r].pieces.empty()) << r;
+    if (kept.run_replaced[r]) {
+      EXPECT_FALSE(kept.run_fits[r].pieces.empty()) << r;
+    }
     control_points += kept.run_fits[r].stats.control_points;
   }
   EXPECT_EQ(control_points, kept.totals.control_points);
