@@ -232,13 +232,14 @@ ControlPointFitOutput FitControlPoints(const ControlPointFitOptions& options,
       previous_max = max_residual;
       Solve(&state, free_mode);
     }
-  } else {
-    out.residuals_mm.resize(input.points.size());
-    for (std::size_t i = 0; i < input.points.size(); ++i) {
-      out.residuals_mm[i] = (CurrentCurve(state).Evaluate(state.parameters[i]) - input.points[i]).norm();
-    }
   }
   out.curve = CurrentCurve(state);
+  if (options.foot_point_rounds == 0) {
+    out.residuals_mm.resize(input.points.size());
+    for (std::size_t i = 0; i < input.points.size(); ++i) {
+      out.residuals_mm[i] = (out.curve.Evaluate(state.parameters[i]) - input.points[i]).norm();
+    }
+  }
   out.last_summary = state.summary;
   out.solver_iterations = state.iterations;
   out.parameters = std::move(state.parameters);
