@@ -13,7 +13,7 @@ namespace tpfit {
 namespace {
 
 // Runs with fewer moves pass through unchanged (as `tpfit fit` by default).
-constexpr std::size_t kMinRunMoves = 3;
+constexpr int kMinRunMoves = 3;
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -42,9 +42,7 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
   std::vector<SplinePiece> pieces;
   std::size_t output_lines = 0;
   for (std::size_t r = 0; r < toolpath.runs.size(); ++r) {
-    bool any_cubic = false;
-    for (const FittedPiece& p : fit.runs[r].pieces) any_cubic |= p.curve.degree == 3;
-    if (!any_cubic || toolpath.runs[r].num_moves() < kMinRunMoves) continue;
+    if (!ShouldReplaceRun(fit.runs[r], toolpath.runs[r], kMinRunMoves)) continue;
     RunOutput out;
     if (Status s = BuildRunOutput(program, r, fit.runs[r], options, dialect, &out); !s.ok()) {
       return s;

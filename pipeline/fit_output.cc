@@ -114,4 +114,12 @@ Status BuildRunOutput(const Program& program, std::size_t run_index, const RunFi
   return Status::Ok();
 }
 
+bool ShouldReplaceRun(const RunFitResult& fit, const G1Run& run, int min_run_moves) {
+  if (run.num_moves() < static_cast<std::size_t>(std::max(0, min_run_moves))) return false;
+  for (const FittedPiece& p : fit.pieces) {
+    if (p.curve.degree >= 2) return true;
+  }
+  return false;
+}
+
 }  // namespace tpfit

@@ -27,6 +27,11 @@ struct RunOutput {
                                         SplineDialect dialect, int coordinate_decimals,
                                         SplineDialectOptions* out);
 
+// Whether a fitted run replaces its G1 blocks: it has at least one spline
+// piece (degree >= 2; any fitter's) and at least `min_run_moves` moves.
+// Otherwise it passes through unchanged.
+bool ShouldReplaceRun(const RunFitResult& fit, const G1Run& run, int min_run_moves);
+
 // Writes the pieces of run `run_index`; polyline pieces (degree 1) always go
 // out as G1 moves (exactly their points), cubic pieces in the dialect.
 [[nodiscard]] Status BuildRunOutput(const Program& program, std::size_t run_index,

@@ -33,10 +33,8 @@ Status FitWindow(const Program& program, std::size_t first, std::size_t last,
   const std::size_t count = fit.runs.size();
   std::vector<char> replace(count, 0);
   for (std::size_t w = 0; w < count; ++w) {
-    bool any_cubic = false;
-    for (const FittedPiece& p : fit.runs[w].pieces) any_cubic |= p.curve.degree >= 2;
-    replace[w] = any_cubic && program.toolpath.runs[first + w].num_moves() >=
-                                  static_cast<std::size_t>(windowed.min_run_moves);
+    replace[w] = ShouldReplaceRun(fit.runs[w], program.toolpath.runs[first + w],
+                                  windowed.min_run_moves);
   }
   // Outputs and certificates in parallel; folded in run order below.
   std::vector<RunOutput> outputs(count);
