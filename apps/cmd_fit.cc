@@ -121,8 +121,9 @@ int RunFit(const std::vector<std::string>& args) {
   std::cerr << "tpfit fit: " << input << ": " << toolpath.runs.size() << " G1 runs, "
             << toolpath.TotalG1Moves() << " G1 moves\n";
   // Without --out nothing needs the fitted pieces once their lines are
-  // written, so the program is fitted in bounded windows of runs (flat
-  // memory); the report and the evaluation need every run's pieces.
+  // written, so the program is fitted in bounded windows of runs (the fit's
+  // memory stays bounded; the Program itself is read whole); the report and
+  // the evaluation need every run's pieces, so --out uses one window.
   WindowedFitOptions windowed;
   windowed.min_run_moves = FLAGS_min_run_moves;
   windowed.keep_run_fits = !FLAGS_out.empty();

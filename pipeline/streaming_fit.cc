@@ -69,7 +69,7 @@ Status FitWindow(const Program& program, std::size_t first, std::size_t last,
 Status FitProgramInWindows(const Program& program, const FitPipelineOptions& options,
                            const SplineDialectOptions& dialect,
                            const WindowedFitOptions& windowed, WindowedFitResult* result,
-                           const std::function<void(std::size_t, std::size_t)>& progress) {
+                           const FitProgressFn& progress) {
   std::string why;
   CHECK(options.IsValid(&why)) << why;
   CHECK(windowed.IsValid(&why)) << why;

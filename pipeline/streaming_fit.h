@@ -4,9 +4,10 @@
 // G1 points (a run is never split), the window is fitted in parallel
 // (FitToolPath), each of its runs is turned into dialect lines and checked
 // against the tolerance (BuildRunOutput, in parallel over the window's
-// runs), and only the lines and the checks are kept: the plans, span results, pieces and output geometry of a window
-// are released before the next one starts. The result does not depend on
-// the window size (runs are independent; tested).
+// runs), and only the lines and the checks are kept: the plans, span
+// results, pieces and output geometry of a window are released before the
+// next one starts. The result does not depend on the window size (runs
+// are independent; tested).
 //
 // What stays in memory for the whole program: the Program (its text and
 // blocks) and the replacement lines of every run, which the writer needs.
@@ -22,6 +23,7 @@
 #include "io/gcode_writer.h"
 #include "io/program.h"
 #include "pipeline/fit_pipeline_options.h"
+#include "pipeline/fit_toolpath.h"
 #include "pipeline/run_fit.h"
 
 namespace tpfit {
@@ -59,7 +61,6 @@ struct WindowedFitResult {
 [[nodiscard]] Status FitProgramInWindows(
     const Program& program, const FitPipelineOptions& options,
     const SplineDialectOptions& dialect, const WindowedFitOptions& windowed,
-    WindowedFitResult* result,
-    const std::function<void(std::size_t done, std::size_t total)>& progress = nullptr);
+    WindowedFitResult* result, const FitProgressFn& progress = nullptr);
 
 }  // namespace tpfit

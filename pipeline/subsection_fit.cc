@@ -22,9 +22,11 @@ struct PrefitCurve {
 
 // B-Spline0: a C1 cubic (double interior knots) through the smoothed points,
 // ends fixed, the soft-break tangents imposed, with `target` control points.
+// Its foot-point rounds end once every residual is within `accept_mm`, the
+// share the caller accepts: further rounds change nothing it decides.
 std::optional<PrefitCurve> Prefit(const PrefitOptions& options, const SubsectionFitInput& input,
-                                   const std::vector<Eigen::Vector3d>& data, int target,
-                                   double tolerance_mm) {
+                                  const std::vector<Eigen::Vector3d>& data, int target,
+                                  double tolerance_mm, double accept_mm) {
   // UniformCubicKnots(m) has m - 4 interior knots; doubling them gives
   // 2m - 4 control points.
   const int m = std::max(4, (std::max(4, target) + 4) / 2);
@@ -37,9 +39,7 @@ std::optional<PrefitCurve> Prefit(const PrefitOptions& options, const Subsection
   fit.end_tangent = input.end_tangent;
   const double length = CumulativeChordLength(data).back();
   ControlPointFitOptions fit_options = WithScaledEnergyWeights(options.fit, tolerance_mm, length);
-  // The caller accepts B-Spline0 within its share of the tolerance: rounds
-  // beyond that change nothing it decides.
-  fit_options.target_residual_mm = options.tolerance_share * tolerance_mm;
+  fit_options.target_residual_mm = accept_mm;
   const ControlPointFitOutput out = FitControlPoints(fit_options, fit);
   if (!out.usable) return std::nullopt;
   return PrefitCurve{out.curve, out.max_residual_mm};
@@ -131,10 +131,10 @@ SubsectionFitResult FitSubsection(const FitPipelineOptions& options, const Curve
     double used_share = options.smoothing_share;
     if (options.prefit.enabled && n >= 4) {
       int target = static_cast<int>(std::lround(n * options.prefit.control_points_per_point));
+      const double share = options.prefit.tolerance_share * tolerance;
       for (int attempt = 0; attempt <= options.prefit.max_refinements; ++attempt, target *= 2) {
         const std::optional<PrefitCurve> b0 =
-            Prefit(options.prefit, input, smoothed, std::min(target, n), tolerance);
-        const double share = options.prefit.tolerance_share * tolerance;
+            Prefit(options.prefit, input, smoothed, std::min(target, n), tolerance, share);
         // The fit's own residuals bound the distances from above, so the
         // exact check is needed only when they exceed the share.
         if (b0 && (b0->max_residual_mm <= share || MaxDeviation(b0->curve, smoothed) <= share)) {
