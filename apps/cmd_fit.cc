@@ -43,16 +43,19 @@ int Fail(const Status& s) {
 
 // The certificate as comment lines for the output's header.
 std::vector<std::string> HeaderComments(const FitReportInput& r) {
-  char buf[400];
+  char buf[600];
   std::snprintf(buf, sizeof(buf),
-                "(tpfit %s fit: tolerance %.6g mm, dialect %s, %zu points checked, max deviation "
-                "%.6g mm, mean %.6g mm, violations %zu)",
+                "(tpfit %s fit: tolerance %.6g mm both ways, dialect %s, %zu points checked, max "
+                "deviation %.6g mm, mean %.6g mm, violations %zu; output path to input polyline: "
+                "%zu curves checked, max %.6g mm, violations %zu)",
                 r.software_version.c_str(), r.tolerance_mm, r.dialect.c_str(),
                 r.total_check.points_checked, r.total_check.max_deviation_mm,
-                r.total_check.mean_deviation_mm, r.total_check.violations);
+                r.total_check.mean_deviation_mm, r.total_check.violations,
+                r.total_check.curves_checked, r.total_check.path_max_deviation_mm,
+                r.total_check.path_violations);
   std::vector<std::string> lines = {buf};
-  if (r.total_check.violations > 0) {
-    lines.push_back("(tpfit WARNING: points outside the tolerance band, written with "
+  if (!r.total_check.passed()) {
+    lines.push_back("(tpfit WARNING: output outside the tolerance band, written with "
                     "--allow-violations)");
   }
   return lines;
@@ -106,8 +109,18 @@ int RunFit(const std::vector<std::string>& args) {
     std::cout << input << ": estimated CAM tolerance " << e.estimated_tolerance_mm
               << " mm (95th percentile of segment sagittas at " << e.vertices_used
               << " smooth vertices); suggested --tolerance " << e.suggested_fit_tolerance_mm
-              << "\n";
+              << " (the band is two-sided: the chords already sit up to the CAM tolerance "
+                 "inside the curve they approximate, so a smooth path needs about twice it to "
+                 "have room)\n";
     return 0;
+  }
+  if (const ToleranceEstimate e = EstimateToleranceFromG01(program.toolpath);
+      e.vertices_used > 0 && options.tolerance_mm < e.estimated_tolerance_mm) {
+    std::cerr << "tpfit fit: warning: --tolerance " << options.tolerance_mm
+              << " mm is below the CAM system's own chordal tolerance, estimated at "
+              << e.estimated_tolerance_mm
+              << " mm: under the two-sided band the fit must hug the input polyline and has "
+                 "little room to smooth (try --estimate_tolerance)\n";
   }
   const int decimals =
       FLAGS_decimals >= 0 ? FLAGS_decimals : (program.units == LengthUnits::kInch ? 6 : 4);
@@ -159,21 +172,29 @@ int RunFit(const std::vector<std::string>& args) {
   report.output_lines = windows.output_lines;
   const RunLineReplacements replacements = std::move(windows.replacements);
 
-  if (report.total_check.violations > 0 && !FLAGS_allow_violations) {
+  if (!report.total_check.passed() && !FLAGS_allow_violations) {
+    // Points off the output are named by their block; a curve off the input
+    // polyline by the first block of its run.
+    const bool points = report.total_check.violations > 0;
     std::size_t worst_run = 0;
+    const auto worst = [points](const ToleranceCheck& c) {
+      return points ? c.max_deviation_mm : c.path_max_deviation_mm;
+    };
     for (std::size_t r = 0; r < report.run_checks.size(); ++r) {
-      if (report.run_checks[r].max_deviation_mm > report.run_checks[worst_run].max_deviation_mm) {
-        worst_run = r;
-      }
+      if (worst(report.run_checks[r]) > worst(report.run_checks[worst_run])) worst_run = r;
     }
     const ToleranceCheck& w = report.run_checks[worst_run];
     const std::size_t block =
-        toolpath.runs[worst_run].first_block + (w.worst_point == 0 ? 0 : w.worst_point - 1);
+        toolpath.runs[worst_run].first_block +
+        (points && w.worst_point > 0 ? w.worst_point - 1 : 0);
     const SourceLocation where{input, program.blocks[block].line, 1};
+    const std::string what =
+        points ? std::to_string(report.total_check.violations) + " points lie outside the "
+               : std::to_string(report.total_check.path_violations) +
+                     " output curves leave the ";
     return Fail(Status::Unreachable(
-        where.ToString() + ": " + std::to_string(report.total_check.violations) +
-        " points lie outside the " + std::to_string(options.tolerance_mm) +
-        " mm tolerance band (worst " + std::to_string(w.max_deviation_mm) +
+        where.ToString() + ": " + what + std::to_string(options.tolerance_mm) +
+        " mm tolerance band (worst " + std::to_string(worst(w)) +
         " mm); nothing written (--allow_violations writes it anyway, marked)"));
   }
 
@@ -191,7 +212,9 @@ int RunFit(const std::vector<std::string>& args) {
   std::cerr << "tpfit fit: wrote " << FLAGS_o << ": " << fit.totals.control_points
             << " control points for " << fit.totals.input_points << " G1 points, max deviation "
             << report.total_check.max_deviation_mm << " mm, " << report.total_check.violations
-            << " violations, " << fit.seconds << " s\n";
+            << " violations; output path to input polyline max "
+            << report.total_check.path_max_deviation_mm << " mm, "
+            << report.total_check.path_violations << " violations, " << fit.seconds << " s\n";
   return 0;
 }
 

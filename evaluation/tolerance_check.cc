@@ -6,12 +6,15 @@
 #include <memory>
 
 #include "geometry/curve_distance_query.h"
+#include "geometry/curve_polyline_bound.h"
 
 namespace tpfit {
 namespace {
 
 // Pieces searched on either side of the previous nearest piece.
 constexpr int kPieceWindow = 2;
+// The certificate's (b) maximum is proven to within this (mm).
+constexpr double kPathResolutionMm = 1e-6;
 
 }  // namespace
 
@@ -56,7 +59,32 @@ ToleranceCheck CheckTolerance(const std::vector<BSplineCurve>& curves,
   }
   check.points_checked = points.size();
   check.mean_deviation_mm = points.empty() ? 0.0 : sum / points.size();
+  CheckPathInsideBand(curves, points, tolerance_mm, &check);
   return check;
+}
+
+void CheckPathInsideBand(const std::vector<BSplineCurve>& curves,
+                         const std::vector<Eigen::Vector3d>& points, double tolerance_mm,
+                         ToleranceCheck* check) {
+  check->curves_checked = curves.size();
+  check->path_violations = 0;
+  check->path_max_deviation_mm = 0.0;
+  check->worst_curve = 0;
+  if (points.empty() || curves.empty()) return;
+  const PolylineDistanceField field(points);
+  CurvePolylineBoundOptions options;
+  options.resolution_mm = kPathResolutionMm;
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    // Below the maximum already proven a curve cannot change the result,
+    // except by a violation, which the tolerance floor still resolves.
+    const double floor = std::min(check->path_max_deviation_mm, tolerance_mm);
+    const CurvePolylineBound b = field.BoundCurve(curves[k], options, tolerance_mm, floor);
+    if (b.upper_bound_mm > tolerance_mm) ++check->path_violations;
+    if (b.upper_bound_mm > check->path_max_deviation_mm) {
+      check->path_max_deviation_mm = b.upper_bound_mm;
+      check->worst_curve = k;
+    }
+  }
 }
 
 void MergeToleranceCheck(const ToleranceCheck& part, ToleranceCheck* total) {
@@ -72,6 +100,12 @@ void MergeToleranceCheck(const ToleranceCheck& part, ToleranceCheck* total) {
   }
   total->points_checked = n;
   total->violations += part.violations;
+  if (part.path_max_deviation_mm > total->path_max_deviation_mm) {
+    total->path_max_deviation_mm = part.path_max_deviation_mm;
+    total->worst_curve = total->curves_checked + part.worst_curve;
+  }
+  total->curves_checked += part.curves_checked;
+  total->path_violations += part.path_violations;
   total->tolerance_mm = std::max(total->tolerance_mm, part.tolerance_mm);
 }
 

@@ -33,7 +33,7 @@ ToleranceEstimate EstimateToleranceFromG01(const ToolPath& path,
       static_cast<std::size_t>(std::ceil(options.percentile * sagittas.size())) - 1);
   std::nth_element(sagittas.begin(), sagittas.begin() + k, sagittas.end());
   e.estimated_tolerance_mm = sagittas[k];
-  e.suggested_fit_tolerance_mm = 0.5 * e.estimated_tolerance_mm;
+  e.suggested_fit_tolerance_mm = options.suggested_factor * e.estimated_tolerance_mm;
   return e;
 }
 

@@ -5,7 +5,12 @@
 // smooth vertex (small turning angle) the circle through P_{i-1}, P_i,
 // P_{i+1} has curvature k = 2 sin(theta) / |P_{i+1} - P_{i-1}|, and a segment
 // of length d leaves that circle by the sagitta k d^2 / 8. The estimate is a
-// high percentile of those sagittas; the paper advises fitting with half of it.
+// high percentile of those sagittas. The paper advises fitting with half of
+// it, which fits a one-sided check only. Under the two-sided band the chords
+// already sit up to the estimate inside the curve they approximate, and a
+// smooth curve through the points bulges about as much off the chords, so a
+// tolerance below the estimate leaves no room to smooth: twice it is
+// suggested (ToleranceEstimateOptions::suggested_factor).
 
 #include <cstddef>
 
@@ -20,12 +25,14 @@ struct ToleranceEstimateOptions {
   double min_segment_mm = 1e-4;
   // The percentile of the sagittas reported (in (0, 1]).
   double percentile = 0.95;
+  // Suggested fit tolerance = this x the estimate (dimensionless, > 0).
+  double suggested_factor = 2.0;
 };
 
 struct ToleranceEstimate {
   std::size_t vertices_used = 0;
   double estimated_tolerance_mm = 0.0;  // the percentile of the sagittas
-  double suggested_fit_tolerance_mm = 0.0;  // half of it, as the paper advises
+  double suggested_fit_tolerance_mm = 0.0;  // suggested_factor x the estimate
 };
 
 ToleranceEstimate EstimateToleranceFromG01(const ToolPath& path,

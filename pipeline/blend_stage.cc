@@ -51,6 +51,7 @@ void BlendSoftBreaks(const FitPipelineOptions& options,
     input.right_points = PointsOf(next, reduced_points, reduced_indices);
     input.tolerance_mm = options.FitToleranceMm();
     const BlendResult blend = BlendJoint(options.blend, input);
+    stats->blend_rejected_path += blend.band_rejections;
     if (!blend.usable) {
       ++stats->blend_failures;
       notes->push_back("soft break at point " + std::to_string(current.last_point) +

@@ -39,6 +39,17 @@ const std::vector<Column>& Columns() {
       {"mean_deviation_mm", [](const auto&, const auto& m) { return Num(m.check.mean_deviation_mm); }},
       {"points_checked", [](const auto&, const auto& m) { return Count(m.check.points_checked); }},
       {"violations", [](const auto&, const auto& m) { return Count(m.check.violations); }},
+      {"path_max_deviation_mm",
+       [](const auto&, const auto& m) { return Num(m.check.path_max_deviation_mm); }},
+      {"path_violations", [](const auto&, const auto& m) { return Count(m.check.path_violations); }},
+      {"rejected_points",
+       [](const auto&, const auto& m) {
+         return Count(m.fit.totals.smoothed_rejected_points + m.fit.totals.direct_rejected_points);
+       }},
+      {"rejected_path",
+       [](const auto&, const auto& m) {
+         return Count(m.fit.totals.smoothed_rejected_path + m.fit.totals.direct_rejected_path);
+       }},
       {"fit_time_s_median", [](const auto&, const auto& m) { return Num(m.median_fit_seconds); }},
       {"repeats", [](const auto&, const auto& m) { return Count(m.fit_seconds.size()); }},
       {"max_curvature_per_mm", [](const auto&, const auto& m) { return Num(m.metrics.max_curvature_per_mm); }},

@@ -54,7 +54,7 @@ bool FitPipelineOptions::IsValid(std::string* why) const {
   if (fitter != "ceres" && fitter != "occ-bsc" && fitter != "occ-p2b" && fitter != "occ-var") {
     return fail("unknown fitter '" + fitter + "'");
   }
-  return preprocess.IsValid(why) && prefit.fit.IsValid(why) && c2_fit.IsValid(why) &&
+  return preprocess.IsValid(why) && band.IsValid(why) && prefit.fit.IsValid(why) && c2_fit.IsValid(why) &&
          blend.IsValid(why);
 }
 

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "pipeline/band_fit.h"
 #include "pipeline/preprocess_options.h"
 #include "solvers/blend_options.h"
 #include "solvers/ceres_curve_fitter.h"
@@ -45,7 +46,9 @@ struct ResampleOptions {
 };
 
 struct FitPipelineOptions {
-  // Every input G01 point must lie within this distance (mm) of the output.
+  // The tolerance band (mm), both ways: every input G01 point within this
+  // distance of the output path, and every point of the output path within
+  // it of the input polyline.
   double tolerance_mm = 0.01;
   // Share of the tolerance given to the fine-G1 output's chord error (the
   // "g1" dialect); the curves themselves must meet (1 - share) * tolerance.
@@ -59,6 +62,7 @@ struct FitPipelineOptions {
   double smoothing_share = 0.3;
 
   PreprocessOptions preprocess;
+  BandOptions band;  // samples on long segments, refinement where a fit leaves the band
   PrefitOptions prefit;
   ResampleOptions resample;
   // The C2 stage: "ceres" (CeresCurveFitter with c2_fit) or an OCC baseline

@@ -15,6 +15,9 @@ void WriteCheck(const ToleranceCheck& c, JsonWriter* w) {
   w->Field("violations", c.violations);
   w->Field("max_deviation_mm", c.max_deviation_mm);
   w->Field("mean_deviation_mm", c.mean_deviation_mm);
+  w->Field("curves_checked", c.curves_checked);
+  w->Field("path_violations", c.path_violations);
+  w->Field("path_max_deviation_mm", c.path_max_deviation_mm);
   w->EndObject();
 }
 
@@ -25,6 +28,14 @@ void WriteStats(const RunFitStats& s, JsonWriter* w) {
   w->Field("cubic_subsections", s.cubic_subsections).Field("direct_fallbacks", s.direct_fallbacks);
   w->Field("polyline_subsections", s.polyline_subsections);
   w->Field("smoothing_scaled", s.smoothing_scaled);
+  w->Field("smoothed_rejected_fit", s.smoothed_rejected_fit);
+  w->Field("smoothed_rejected_points", s.smoothed_rejected_points);
+  w->Field("smoothed_rejected_path", s.smoothed_rejected_path);
+  w->Field("direct_rejected_fit", s.direct_rejected_fit);
+  w->Field("direct_rejected_points", s.direct_rejected_points);
+  w->Field("direct_rejected_path", s.direct_rejected_path);
+  w->Field("band_refinements", s.band_refinements);
+  w->Field("blend_rejected_path", s.blend_rejected_path);
   w->Field("soft_breaks", s.soft_breaks).Field("blends", s.blends);
   w->Field("blend_failures", s.blend_failures).Field("control_points", s.control_points);
   w->Field("max_g2_position_gap_mm", s.max_g2_position_gap_mm);
@@ -87,9 +98,13 @@ std::string FitSummaryMarkdown(const FitReportInput& r, double input_cycle_time_
      << r.software_version << "\n\n";
   md << "| quantity | input | output |\n|---|---|---|\n";
   md << "| G1 points / control points | " << t.input_points << " | " << t.control_points << " |\n";
-  md << "| max deviation (mm) | - | " << Number(r.total_check.max_deviation_mm) << " |\n";
+  md << "| max deviation, input points to output path (mm) | - | "
+     << Number(r.total_check.max_deviation_mm) << " |\n";
+  md << "| max deviation, output path to input polyline (mm, proven bound) | - | "
+     << Number(r.total_check.path_max_deviation_mm) << " |\n";
   md << "| mean deviation (mm) | - | " << Number(r.total_check.mean_deviation_mm) << " |\n";
-  md << "| tolerance violations | - | " << r.total_check.violations << " |\n";
+  md << "| tolerance violations: input points / output curves | - | "
+     << r.total_check.violations << " / " << r.total_check.path_violations << " |\n";
   md << "| max curvature (1/mm) | " << Number(input_max_curvature) << " | "
      << Number(output_max_curvature) << " |\n";
   md << "| cycle-time estimate (s) | " << Number(input_cycle_time_s) << " | "

@@ -14,7 +14,7 @@
 namespace tpfit {
 
 constexpr const char* kFitReportSchema = "tpfit.fit.report";
-constexpr int kFitReportSchemaVersion = 1;
+constexpr int kFitReportSchemaVersion = 2;  // 2: the certificate both ways (path_*), rejections per cause
 
 struct FitReportInput {
   std::string input_file;

@@ -54,6 +54,14 @@ void AccumulateStats(const RunFitStats& s, RunFitStats* total) {
   total->direct_fallbacks += s.direct_fallbacks;
   total->polyline_subsections += s.polyline_subsections;
   total->smoothing_scaled += s.smoothing_scaled;
+  total->smoothed_rejected_fit += s.smoothed_rejected_fit;
+  total->smoothed_rejected_points += s.smoothed_rejected_points;
+  total->smoothed_rejected_path += s.smoothed_rejected_path;
+  total->direct_rejected_fit += s.direct_rejected_fit;
+  total->direct_rejected_points += s.direct_rejected_points;
+  total->direct_rejected_path += s.direct_rejected_path;
+  total->band_refinements += s.band_refinements;
+  total->blend_rejected_path += s.blend_rejected_path;
   total->soft_breaks += s.soft_breaks;
   total->blends += s.blends;
   total->blend_failures += s.blend_failures;
@@ -117,6 +125,13 @@ SpanFitResult FitSpan(const G1Run& run, const RunPlan& plan, std::size_t span_in
     }
     const SubsectionFitResult fit = FitSubsection(options, c2_fitter, input);
     if (fit.smoothing_scaled) ++out.stats.smoothing_scaled;
+    out.stats.smoothed_rejected_fit += fit.smoothed_failed_fit;
+    out.stats.smoothed_rejected_points += fit.smoothed_failed_points;
+    out.stats.smoothed_rejected_path += fit.smoothed_failed_path;
+    out.stats.direct_rejected_fit += fit.direct_failed_fit;
+    out.stats.direct_rejected_points += fit.direct_failed_points;
+    out.stats.direct_rejected_path += fit.direct_failed_path;
+    out.stats.band_refinements += fit.band_refinements;
     FittedPiece piece;
     piece.kind = fit.path == SubsectionFitPath::kPolyline ? FittedPiece::Kind::kPolyline
                                                           : FittedPiece::Kind::kSubsection;

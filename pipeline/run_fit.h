@@ -37,9 +37,20 @@ struct RunFitStats {
   std::size_t direct_fallbacks = 0;
   std::size_t polyline_subsections = 0;
   std::size_t smoothing_scaled = 0;  // subsections whose smoothing was scaled back
+  // Rejections per stage and cause: no usable curve, direction (a) points
+  // to curve, direction (b) curve to polyline (a subsection counts once per
+  // stage it was rejected at).
+  std::size_t smoothed_rejected_fit = 0;
+  std::size_t smoothed_rejected_points = 0;
+  std::size_t smoothed_rejected_path = 0;
+  std::size_t direct_rejected_fit = 0;
+  std::size_t direct_rejected_points = 0;
+  std::size_t direct_rejected_path = 0;
+  std::size_t band_refinements = 0;  // re-fits with samples added where a curve left the band
   std::size_t soft_breaks = 0;
   std::size_t blends = 0;            // soft breaks blended G2
   std::size_t blend_failures = 0;    // soft breaks left G1 (reported)
+  std::size_t blend_rejected_path = 0;  // blend attempts rejected by direction (b)
   std::size_t control_points = 0;    // over all cubic pieces
   double max_g2_position_gap_mm = 0.0;
   double max_g2_tangent_angle_rad = 0.0;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/curve_polyline_bound.h"
 #include "geometry/point_curve_distance.h"
+#include "pipeline/band_fit.h"
 #include "geometry/polyline.h"
 #include "pipeline/resample.h"
 #include "solvers/control_point_fit.h"
@@ -66,10 +68,14 @@ std::vector<Eigen::Vector3d> LimitDisplacement(const SubsectionFitInput& input, 
 // A cubic with at least as many control points as the subsection has points
 // compresses nothing and tends to wiggle between them; the polyline fallback
 // is then the better output, so that is the cap.
+// Samples added on long segments raise the cap by half their number: they
+// stand for curve the points alone did not describe.
 FitRequest MakeRequest(const std::vector<Eigen::Vector3d>& points, double tolerance_mm,
                        const SubsectionFitInput& input) {
   FitRequest r;
-  r.max_control_points = std::max(4, static_cast<int>(input.original.size()) - 1);
+  const int n = static_cast<int>(input.original.size());
+  const int added = std::max(0, static_cast<int>(points.size()) - n);
+  r.max_control_points = std::max(4, n - 1 + added / 2);
   r.points = points;
   r.tolerance_mm = tolerance_mm;
   r.start_tangent = input.start_tangent;
@@ -83,6 +89,44 @@ FitRequest MakeRequest(const std::vector<Eigen::Vector3d>& points, double tolera
 bool IsSplineCurve(const BSplineCurve& c) {
   std::string why;
   return c.degree >= 2 && c.IsValid(&why);
+}
+
+std::string BandMessage(const char* what, const BandDeviation& d) {
+  return std::string(what) + " off by " + std::to_string(d.points_mm) + " mm (points to curve), " +
+         std::to_string(d.path_mm) + " mm (curve to polyline)";
+}
+
+// The direct fit of the original points with samples on long segments,
+// refined where the curve leaves the band (pipeline/band_fit.h).
+bool FitDirectInsideBand(const FitPipelineOptions& options, const CurveFitter& c2_fitter,
+                         const SubsectionFitInput& input, const PolylineDistanceField& field,
+                         double tolerance, SubsectionFitResult* result) {
+  SegmentSampling sampling(input.original, options.band);
+  for (int round = 0;; ++round) {
+    const FitResult direct = c2_fitter.Fit(MakeRequest(sampling.Samples(), tolerance, input));
+    if (!direct.usable || !IsSplineCurve(direct.curve)) {
+      result->message += "direct fit failed (" + direct.message + ")";
+      result->direct_failed_fit = true;
+      return false;
+    }
+    const BandDeviation band = MeasureBand(direct.curve, field, tolerance);
+    if (band.Within(tolerance)) {
+      result->path = SubsectionFitPath::kDirect;
+      result->curve = direct.curve;
+      result->max_deviation_mm = band.points_mm;
+      result->max_path_deviation_mm = band.path_mm;
+      return true;
+    }
+    // More samples on the chords cannot bring the points closer.
+    const bool points_off = band.points_mm > tolerance;
+    if (points_off || round >= options.band.max_refinements ||
+        !sampling.RefineWhere(direct.curve, band.outside, field)) {
+      result->message += BandMessage("direct fit", band);
+      (points_off ? result->direct_failed_points : result->direct_failed_path) = true;
+      return false;
+    }
+    ++result->band_refinements;
+  }
 }
 
 }  // namespace
@@ -123,21 +167,24 @@ SubsectionFitResult FitSubsection(const FitPipelineOptions& options, const Curve
   SubsectionFitResult result;
   const int n = static_cast<int>(input.original.size());
   if (n >= 3) {
+    const PolylineDistanceField field(input.original);
     // The paper's path: smoothed points -> B-Spline0 -> samples -> B-Spline1,
-    // each stage within its share of the tolerance.
+    // each stage within its share of the tolerance, B-Spline0 both ways.
     const std::vector<Eigen::Vector3d> smoothed = LimitDisplacement(
         input, options.smoothing_share * tolerance, &result.smoothing_scaled);
-    std::vector<Eigen::Vector3d> samples = smoothed;
+    std::vector<Eigen::Vector3d> samples = SegmentSampling(smoothed, options.band).Samples();
     double used_share = options.smoothing_share;
     if (options.prefit.enabled && n >= 4) {
       int target = static_cast<int>(std::lround(n * options.prefit.control_points_per_point));
       const double share = options.prefit.tolerance_share * tolerance;
+      const PolylineDistanceField smoothed_field(smoothed);
       for (int attempt = 0; attempt <= options.prefit.max_refinements; ++attempt, target *= 2) {
         const std::optional<PrefitCurve> b0 =
             Prefit(options.prefit, input, smoothed, std::min(target, n), tolerance, share);
         // The fit's own residuals bound the distances from above, so the
         // exact check is needed only when they exceed the share.
-        if (b0 && (b0->max_residual_mm <= share || MaxDeviation(b0->curve, smoothed) <= share)) {
+        if (b0 && (b0->max_residual_mm <= share || MaxDeviation(b0->curve, smoothed) <= share) &&
+            MeasureBand(b0->curve, smoothed_field, share).path_mm <= share) {
           samples = ResampleByChordDeviation(b0->curve, ResampleCount(n, options.resample),
                                              options.resample);
           used_share += options.prefit.tolerance_share;
@@ -149,38 +196,31 @@ SubsectionFitResult FitSubsection(const FitPipelineOptions& options, const Curve
     const FitResult c2 =
         c2_fitter.Fit(MakeRequest(samples, tolerance * (1.0 - used_share), input));
     if (c2.usable && IsSplineCurve(c2.curve)) {
-      const double deviation = MaxDeviation(c2.curve, input.original);
-      if (deviation <= tolerance) {
+      const BandDeviation band = MeasureBand(c2.curve, field, tolerance);
+      if (band.Within(tolerance)) {
         result.path = SubsectionFitPath::kSmoothedResampled;
         result.curve = c2.curve;
-        result.max_deviation_mm = deviation;
+        result.max_deviation_mm = band.points_mm;
+        result.max_path_deviation_mm = band.path_mm;
         result.num_samples = static_cast<int>(samples.size());
         return result;
       }
-      result.message = "smoothed fit off by " + std::to_string(deviation) + " mm; ";
+      result.message = BandMessage("smoothed fit", band) + "; ";
+      (band.points_mm > tolerance ? result.smoothed_failed_points : result.smoothed_failed_path) =
+          true;
     } else {
       result.message = "smoothed fit failed (" + c2.message + "); ";
+      result.smoothed_failed_fit = true;
     }
     // Fallback: the C2 fitter on the original points.
-    const FitResult direct = c2_fitter.Fit(MakeRequest(input.original, tolerance, input));
-    if (direct.usable && IsSplineCurve(direct.curve)) {
-      const double deviation = MaxDeviation(direct.curve, input.original);
-      if (deviation <= tolerance) {
-        result.path = SubsectionFitPath::kDirect;
-        result.curve = direct.curve;
-        result.max_deviation_mm = deviation;
-        return result;
-      }
-      result.message += "direct fit off by " + std::to_string(deviation) + " mm";
-    } else {
-      result.message += "direct fit failed (" + direct.message + ")";
-    }
+    if (FitDirectInsideBand(options, c2_fitter, input, field, tolerance, &result)) return result;
   } else {
     result.message = "fewer than 3 points";
   }
   result.path = SubsectionFitPath::kPolyline;
   result.curve = PolylineCurve(input.original);
   result.max_deviation_mm = 0.0;
+  result.max_path_deviation_mm = 0.0;
   return result;
 }
 

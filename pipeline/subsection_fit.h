@@ -3,7 +3,7 @@
 // (B-Spline0: C1 cubic with double interior knots on the smoothed points),
 // re-sampling by chord-deviation area, and the C2 cubic fit of the samples
 // (B-Spline1). The result is judged against the ORIGINAL (reduced) points
-// by the independent distance check; when it misses, the C2 fitter is run on
+// in both directions (pipeline/band_fit.h); when it misses, the C2 fitter is run on
 // the original points directly, and when that misses too the subsection
 // stays a polyline through its original points (degree 1), reported.
 
@@ -36,9 +36,18 @@ struct SubsectionFitResult {
   SubsectionFitPath path = SubsectionFitPath::kPolyline;
   BSplineCurve curve;             // cubic, or degree 1 for kPolyline
   double max_deviation_mm = 0.0;  // original points to curve, independent check
+  double max_path_deviation_mm = 0.0;  // curve to the original polyline (proven bound)
   int num_samples = 0;            // re-sampled points (kSmoothedResampled)
   bool smoothing_scaled = false;  // smoothing moved points too far and was scaled back
   std::string message;            // why a fallback was taken
+  // Why each stage was rejected (both can be set on one subsection).
+  bool smoothed_failed_fit = false;     // no usable curve
+  bool smoothed_failed_points = false;  // direction (a): points to curve
+  bool smoothed_failed_path = false;    // direction (b): curve to polyline
+  bool direct_failed_fit = false;
+  bool direct_failed_points = false;
+  bool direct_failed_path = false;
+  int band_refinements = 0;  // re-fits with samples added where the curve left the band
 };
 
 SubsectionFitResult FitSubsection(const FitPipelineOptions& options, const CurveFitter& c2_fitter,

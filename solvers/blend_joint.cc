@@ -9,6 +9,7 @@
 #include "geometry/arc_length.h"
 #include "geometry/curve_distance_query.h"
 #include "geometry/curve_operations.h"
+#include "geometry/curve_polyline_bound.h"
 #include "geometry/point_curve_distance.h"
 #include "solvers/blend_inflexion.h"
 #include "solvers/blend_spline_solver.h"
@@ -92,6 +93,16 @@ BlendResult BlendJoint(const BlendOptions& options, const BlendJointInput& in) {
     right_feet[i + 1] = right_query.Project(in.right_points[i + 1]).parameter;
   }
 
+  // Direction (b) of the band: the blend against the input polyline of both
+  // subsections (the trimmed neighbours are parts of curves already inside
+  // it, so trimming cannot take them out).
+  std::vector<Eigen::Vector3d> polyline = in.left_points;
+  polyline.insert(polyline.end(), in.right_points.begin() + 1, in.right_points.end());
+  const PolylineDistanceField band_field(polyline);
+  CurvePolylineBoundOptions band_options;
+  band_options.resolution_mm = 1e-3 * in.tolerance_mm;
+  band_options.accept_below_mm = in.tolerance_mm;
+
   double d = d0;
   std::ostringstream log;
   for (int attempt = 0; attempt < options.max_attempts; ++attempt, d *= options.shrink_factor) {
@@ -135,13 +146,8 @@ BlendResult BlendJoint(const BlendOptions& options, const BlendJointInput& in) {
 
     // Step 3: independent distances.
     const double point_distance = MaxOf(DistancesToCurve(at.solution.curve, blend_in.points));
-    double band_distance = 0.0;
-    for (int k = 0; k < options.band_samples; ++k) {
-      const Eigen::Vector3d p =
-          at.solution.curve.Evaluate(static_cast<double>(k) / (options.band_samples - 1));
-      band_distance = std::max(band_distance, std::min(left_query.Project(p).distance_mm,
-                                                       right_query.Project(p).distance_mm));
-    }
+    const double band_distance =
+        band_field.BoundCurve(at.solution.curve, band_options, in.tolerance_mm).upper_bound_mm;
     double kept_distance = 0.0;
     if (!at.kept_left.empty()) {
       kept_distance = std::max(kept_distance, MaxOf(DistancesToCurve(left_trimmed, at.kept_left)));
@@ -167,6 +173,7 @@ BlendResult BlendJoint(const BlendOptions& options, const BlendJointInput& in) {
     result.inner_iterations += at.solution.inner_iterations;
     result.constraint_violation = at.solution.violation;
 
+    if (band_distance > in.tolerance_mm) ++result.band_rejections;
     const bool within = point_distance <= in.tolerance_mm && band_distance <= in.tolerance_mm &&
                         kept_distance <= in.tolerance_mm;
     if (within && at.solution.converged) {

@@ -9,9 +9,9 @@
 //  2) the blending cubic from P_t1 to P_t2 (solvers/blend_spline_solver.h);
 //  3) tolerance check with the independent distance of
 //     geometry/point_curve_distance.h: the original points the blend spans
-//     lie within the tolerance of the blend; the blend, sampled at
-//     band_samples points, lies within the tolerance of the G0 path it
-//     replaces (the two neighbours); the nearest kept point on each side
+//     lie within the tolerance of the blend; the whole blend lies within
+//     the tolerance of the input polyline of both subsections (a proven
+//     bound, geometry/curve_polyline_bound.h); the nearest kept point on each side
 //     lies within the tolerance of its trimmed neighbour (trimming leaves
 //     the rest unchanged); and the curvature condition
 //     converged. On failure d is multiplied by shrink_factor and steps 2-3
@@ -52,8 +52,9 @@ struct BlendResult {
   G2Defect start_defect;        // left_trimmed end vs blend start
   G2Defect end_defect;          // blend end vs right_trimmed start
   double max_point_distance_mm = 0.0;  // spanned points to the blend
-  double max_band_distance_mm = 0.0;   // blend samples to the G0 path
+  double max_band_distance_mm = 0.0;   // blend to the input polyline (proven upper bound)
   int attempts = 0;          // tolerance checks made (1 = first blend kept)
+  int band_rejections = 0;   // attempts whose blend left the band (direction b)
   int outer_iterations = 0;  // of the last attempt
   int inner_iterations = 0;  // Ceres iterations, all attempts
   double constraint_violation = 0.0;  // relative curvature difference, last attempt

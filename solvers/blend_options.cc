@@ -38,7 +38,6 @@ bool BlendOptions::IsValid(std::string* why) const {
     out << "min_tangent_length_fraction must be in (0, 1); ";
   }
   if (inflexion_samples < 2) out << "inflexion_samples must be >= 2; ";
-  if (band_samples < 2) out << "band_samples must be >= 2; ";
   if (!(shrink_factor > 0.0 && shrink_factor < 1.0)) out << "shrink_factor must be in (0, 1); ";
   if (max_attempts < 1) out << "max_attempts must be >= 1; ";
   const std::string message = out.str();

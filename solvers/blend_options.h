@@ -59,9 +59,6 @@ struct BlendOptions {
 
   // Step 1: curvature samples per trimmed piece when looking for inflexions.
   int inflexion_samples = 24;
-  // Step 3: samples along the blend whose distance to the G0 path it replaces
-  // must stay within the tolerance.
-  int band_samples = 16;
   // Step 3: the half-length d (mm of arc on each side of P_i) is multiplied by
   // this after a failed tolerance check (0 < factor < 1).
   double shrink_factor = 0.6;

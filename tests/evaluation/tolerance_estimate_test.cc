@@ -28,7 +28,8 @@ TEST(ToleranceEstimate, RecoversTheChordErrorOfAChordedCircle) {
     const ToleranceEstimate est = EstimateToleranceFromG01(ChordedCircle(25.0, e));
     EXPECT_GT(est.vertices_used, 10u);
     EXPECT_NEAR(est.estimated_tolerance_mm, e, 0.02 * e) << e;
-    EXPECT_DOUBLE_EQ(est.suggested_fit_tolerance_mm, 0.5 * est.estimated_tolerance_mm);
+    // Two-sided band: twice the CAM tolerance leaves room to smooth.
+    EXPECT_DOUBLE_EQ(est.suggested_fit_tolerance_mm, 2.0 * est.estimated_tolerance_mm);
   }
 }
 

@@ -1,0 +1,106 @@
+#include "pipeline/band_fit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/curve_distance_query.h"
+
+namespace tpfit {
+
+bool BandOptions::IsValid(std::string* why) const {
+  if (!(long_segment_factor >= 0.0) || !std::isfinite(long_segment_factor)) {
+    if (why != nullptr) *why = "band.long_segment_factor must be >= 0";
+    return false;
+  }
+  if (max_refinements < 0 || max_refinements > 20) {
+    if (why != nullptr) *why = "band.max_refinements must be in [0, 20]";
+    return false;
+  }
+  if (max_samples_per_segment < 1 || max_samples_per_segment > 4096) {
+    if (why != nullptr) *why = "band.max_samples_per_segment must be in [1, 4096]";
+    return false;
+  }
+  return true;
+}
+
+BandDeviation MeasureBand(const BSplineCurve& curve, const PolylineDistanceField& polyline,
+                          double tolerance_mm) {
+  BandDeviation d;
+  const CurveDistanceQuery query(curve);
+  for (std::size_t i = 0; i < polyline.NumPoints(); ++i) {
+    d.points_mm = std::max(d.points_mm, query.Project(polyline.Point(i)).distance_mm);
+  }
+  CurvePolylineBoundOptions options;
+  options.resolution_mm = 1e-3 * tolerance_mm;
+  options.accept_below_mm = tolerance_mm;
+  CurvePolylineBound b = polyline.BoundCurve(curve, options, tolerance_mm);
+  d.path_mm = b.upper_bound_mm;
+  d.outside = std::move(b.outside);
+  return d;
+}
+
+SegmentSampling::SegmentSampling(const std::vector<Eigen::Vector3d>& points,
+                                 const BandOptions& options)
+    : points_(points),
+      pieces_(points.size() > 1 ? points.size() - 1 : 0, 1),
+      max_pieces_(options.max_samples_per_segment + 1) {
+  if (pieces_.empty() || !(options.long_segment_factor > 0.0)) return;
+  std::vector<double> lengths(pieces_.size());
+  for (std::size_t s = 0; s < pieces_.size(); ++s) lengths[s] = (points[s + 1] - points[s]).norm();
+  std::vector<double> sorted = lengths;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  if (!(median > 0.0)) return;
+  for (std::size_t s = 0; s < pieces_.size(); ++s) {
+    if (lengths[s] > options.long_segment_factor * median) {
+      pieces_[s] = std::min(max_pieces_, static_cast<int>(std::ceil(lengths[s] / median)));
+    }
+  }
+}
+
+std::vector<Eigen::Vector3d> SegmentSampling::Samples() const {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points_.size() + NumAdded());
+  for (std::size_t s = 0; s < pieces_.size(); ++s) {
+    out.push_back(points_[s]);
+    for (int k = 1; k < pieces_[s]; ++k) {
+      const double t = static_cast<double>(k) / pieces_[s];
+      out.push_back((1.0 - t) * points_[s] + t * points_[s + 1]);
+    }
+  }
+  if (!points_.empty()) out.push_back(points_.back());
+  return out;
+}
+
+std::size_t SegmentSampling::NumAdded() const {
+  std::size_t n = 0;
+  for (int p : pieces_) n += p - 1;
+  return n;
+}
+
+bool SegmentSampling::RefineWhere(const BSplineCurve& curve,
+                                  const std::vector<std::pair<double, double>>& outside,
+                                  const PolylineDistanceField& field) {
+  if (pieces_.empty()) return false;
+  std::vector<char> mark(pieces_.size(), 0);
+  constexpr int kProbes = 5;  // curve points per interval mapped to their nearest segment
+  for (const auto& [a, b] : outside) {
+    int lo = static_cast<int>(pieces_.size()), hi = -1;
+    for (int k = 0; k < kProbes; ++k) {
+      const int s = field.NearestSegment(curve.Evaluate(a + (b - a) * k / (kProbes - 1.0)));
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    for (int s = lo; s <= hi; ++s) mark[s] = 1;
+  }
+  bool changed = false;
+  for (std::size_t s = 0; s < pieces_.size(); ++s) {
+    if (mark[s] && pieces_[s] < max_pieces_) {
+      pieces_[s] = std::min(max_pieces_, 2 * pieces_[s]);
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+}  // namespace tpfit

@@ -1,0 +1,71 @@
+#pragma once
+// The two-sided tolerance band inside the fit (README "tolerance band"):
+// a fitted piece is accepted only when (a) every input point is within the
+// tolerance of it and (b) the whole piece is within the tolerance of the
+// input polyline it replaces. A cubic can pass through every point and still
+// bulge between two of them where the CAM system wrote a long move (sparse
+// data); the paper's C2 rule hints at the cure, "add new points on long
+// segments": data samples are placed along long segments before the fit,
+// and where the fit still leaves the band, on the segments it leaves from,
+// before the fit is repeated (the adaptive fitter then inserts knots there;
+// every span keeps data, so the Schoenberg-Whitney condition holds).
+
+#include <Eigen/Core>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "geometry/bspline_curve.h"
+#include "geometry/curve_polyline_bound.h"
+
+namespace tpfit {
+
+struct BandOptions {
+  // Segments longer than this multiple of the median segment length of a
+  // subsection get evenly spaced data samples at about the median spacing
+  // before the first fit (dimensionless; 0 adds none).
+  double long_segment_factor = 2.0;
+  // Re-fits with more samples on the segments a fit leaves the band from
+  // (count; each doubles those segments' samples).
+  int max_refinements = 4;
+  // Most samples on one input segment (count).
+  int max_samples_per_segment = 64;
+  bool IsValid(std::string* why) const;
+};
+
+struct BandDeviation {
+  double points_mm = 0.0;  // (a) max distance of the points to the curve (exact)
+  double path_mm = 0.0;    // (b) upper bound of the curve's distance to the polyline
+  // Curve parameter intervals possibly outside the band (direction b).
+  std::vector<std::pair<double, double>> outside;
+  bool Within(double tolerance_mm) const {
+    return points_mm <= tolerance_mm && path_mm <= tolerance_mm;
+  }
+};
+
+// Both directions of `curve` against the polyline through `points`. The (b)
+// bound is refined only as far as deciding against `tolerance_mm` needs.
+BandDeviation MeasureBand(const BSplineCurve& curve, const PolylineDistanceField& polyline,
+                          double tolerance_mm);
+
+// Data samples on a polyline: its points plus evenly spaced samples on the
+// segments that need them, refined where a fit leaves the band.
+class SegmentSampling {
+ public:
+  // `points` must outlive this object.
+  SegmentSampling(const std::vector<Eigen::Vector3d>& points, const BandOptions& options);
+  std::vector<Eigen::Vector3d> Samples() const;
+  std::size_t NumAdded() const;
+  // Doubles the samples of every segment nearest to the curve on the
+  // `outside` intervals. False when no segment could take more.
+  bool RefineWhere(const BSplineCurve& curve,
+                   const std::vector<std::pair<double, double>>& outside,
+                   const PolylineDistanceField& field);
+
+ private:
+  const std::vector<Eigen::Vector3d>& points_;
+  std::vector<int> pieces_;  // per segment: samples + 1
+  int max_pieces_ = 1;
+};
+
+}  // namespace tpfit

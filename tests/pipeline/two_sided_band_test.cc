@@ -1,0 +1,204 @@
+// The tolerance band both ways on real and generated paths: (a) every input
+// G1 point within the tolerance of the output, and (b) every point of the
+// output within the tolerance of the input polyline. Direction (b) is
+// re-measured here by dense sampling of the output geometry with an exact
+// point-to-polyline distance, apart from the certificate's Bezier bound,
+// which must never report less than what the samples see.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "geometry/curve_polyline_bound.h"
+#include "io/dialects/spline_dialect.h"
+#include "io/gcode_reader.h"
+#include "pipeline/fit_output.h"
+#include "pipeline/fit_toolpath.h"
+
+namespace tpfit {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kSamplesPerSpan = 16;
+
+struct SampledBand {
+  double path_max_mm = 0.0;  // output samples to input polyline
+  std::size_t samples = 0;
+  std::size_t outside = 0;
+};
+
+// Dense samples of every output curve, each measured against the input
+// polyline of its run.
+void SampleOutput(const std::vector<BSplineCurve>& curves,
+                  const std::vector<Eigen::Vector3d>& run_points, double tolerance_mm,
+                  SampledBand* band) {
+  const PolylineDistanceField field(run_points);
+  for (const BSplineCurve& c : curves) {
+    const std::vector<double> breaks = c.Breakpoints();
+    for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+      for (int j = 0; j <= kSamplesPerSpan; ++j) {
+        const double u = breaks[k] + (breaks[k + 1] - breaks[k]) * j / kSamplesPerSpan;
+        const double d = field.Distance(c.Evaluate(u));
+        band->path_max_mm = std::max(band->path_max_mm, d);
+        ++band->samples;
+        if (d > tolerance_mm) ++band->outside;
+      }
+    }
+  }
+}
+
+struct BandOutcome {
+  ToleranceCheck certificate;
+  SampledBand sampled;
+  std::size_t replaced_runs = 0;
+};
+
+FitPipelineOptions Options(double tolerance_mm) {
+  FitPipelineOptions options;
+  options.tolerance_mm = tolerance_mm;
+  return options;
+}
+
+BandOutcome Measure(const Program& program, const ToolPathFitResult& fit, double tolerance_mm,
+                    SplineDialect dialect) {
+  const FitPipelineOptions options = Options(tolerance_mm);
+  SplineDialectOptions dialect_options;
+  const int decimals = program.units == LengthUnits::kInch ? 6 : 4;
+  EXPECT_TRUE(MakeDialectOptions(program, options, dialect, decimals, &dialect_options).ok());
+  BandOutcome out;
+  out.certificate.tolerance_mm = tolerance_mm;
+  for (std::size_t r = 0; r < program.toolpath.runs.size(); ++r) {
+    if (!ShouldReplaceRun(fit.runs[r], program.toolpath.runs[r], 3)) continue;
+    RunOutput run;
+    EXPECT_TRUE(BuildRunOutput(program, r, fit.runs[r], options, dialect_options, &run).ok());
+    MergeToleranceCheck(run.check, &out.certificate);
+    SampleOutput(run.output_geometry, program.toolpath.runs[r].points_mm, tolerance_mm,
+                 &out.sampled);
+    ++out.replaced_runs;
+  }
+  return out;
+}
+
+BandOutcome FitAndMeasure(const Program& program, double tolerance_mm, SplineDialect dialect) {
+  return Measure(program, FitToolPath(program.toolpath, Options(tolerance_mm)), tolerance_mm,
+                 dialect);
+}
+
+Program Read(const fs::path& path) {
+  Program program;
+  const Status s = ReadProgramFile(path.string(), &program);
+  EXPECT_TRUE(s.ok()) << s.message();
+  return program;
+}
+
+void ExpectInsideBothWays(const BandOutcome& o, double tolerance_mm, const std::string& what) {
+  EXPECT_EQ(o.certificate.violations, 0u) << what;
+  EXPECT_LE(o.certificate.max_deviation_mm, tolerance_mm) << what;
+  EXPECT_EQ(o.certificate.path_violations, 0u) << what;
+  EXPECT_LE(o.certificate.path_max_deviation_mm, tolerance_mm) << what;
+  EXPECT_EQ(o.sampled.outside, 0u) << what << ": " << o.sampled.outside << " of "
+                                   << o.sampled.samples << " output samples outside";
+  EXPECT_LE(o.sampled.path_max_mm, tolerance_mm) << what;
+  // The certificate's bound is an upper bound of what sampling sees.
+  EXPECT_GE(o.certificate.path_max_deviation_mm, o.sampled.path_max_mm - 1e-9) << what;
+}
+
+// The two places where the one-sided check passed a path that left the band
+// by millimetres (slices of real CAM output, tests/data/band/).
+TEST(TwoSidedBand, ReproductionSlicesStayInsideBothWays) {
+  for (const char* name : {"cameo_long_move_slice.nc", "carbidecreate_vcarve_slice.nc"}) {
+    const Program program = Read(fs::path(TPFIT_TEST_DATA_DIR) / "band" / name);
+    for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik}) {
+      const BandOutcome o = FitAndMeasure(program, 0.01, d);
+      EXPECT_GT(o.replaced_runs, 0u) << name;
+      ExpectInsideBothWays(o, 0.01, std::string(name) + " " + SplineDialectName(d));
+    }
+  }
+}
+
+// A dense arc, one 5 mm straight move, a dense arc: the sparse middle is
+// where a cubic through the points bulges.
+Program LongSegmentProgram() {
+  std::string text = "G21 G90 G17\nG0 X0 Y0 Z1\nG1 Z0 F1000\n";
+  const auto add = [&text](double x, double y) {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "X%.4f Y%.4f\n", x, y);
+    text += buf;
+  };
+  const double r = 10.0;
+  for (int i = 1; i <= 40; ++i) {  // quarter arc, 0.39 mm chords
+    const double a = M_PI / 2 * i / 40.0;
+    add(r * std::sin(a), r - r * std::cos(a));
+  }
+  const double x0 = r, y0 = r;
+  add(x0, y0 + 5.0);  // the long move
+  for (int i = 1; i <= 40; ++i) {
+    const double a = M_PI / 2 * i / 40.0;
+    add(x0 - r + r * std::cos(a), y0 + 5.0 + r * std::sin(a));
+  }
+  text += "G0 Z5\nM2\n";
+  const fs::path path = fs::temp_directory_path() / "tpfit_long_segment_test.nc";
+  FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  Program program = Read(path);
+  fs::remove(path);
+  return program;
+}
+
+TEST(TwoSidedBand, ALongMoveBetweenDenseArcsStaysInside) {
+  const Program program = LongSegmentProgram();
+  for (double tol : {0.01, 0.001}) {
+    for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik}) {
+      const BandOutcome o = FitAndMeasure(program, tol, d);
+      // At 0.01 mm the arcs (0.0019 mm chord sagitta) have room to be
+      // splines; at 0.001 mm a smooth curve cannot stay that close to the
+      // chords, and the run may stay G1: the band must hold either way.
+      if (tol == 0.01) {
+        EXPECT_EQ(o.replaced_runs, 1u);
+      }
+      ExpectInsideBothWays(o, tol, "long segment at " + std::to_string(tol));
+    }
+  }
+}
+
+// Every corpus file at 0.01 and 0.001 mm, g1 and sinumerik dialects.
+class CorpusBand : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CorpusBand, BothMaximaWithinTheTolerance) {
+  const Program program = Read(fs::path(TPFIT_DATA_DIR) / "gcode" / GetParam());
+  for (double tol : {0.01, 0.001}) {
+    const ToolPathFitResult fit = FitToolPath(program.toolpath, Options(tol));
+    for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik}) {
+      const BandOutcome o = Measure(program, fit, tol, d);
+      ExpectInsideBothWays(o, tol, GetParam() + " at " + std::to_string(tol) + " " +
+                                       SplineDialectName(d));
+    }
+  }
+}
+
+std::vector<std::string> CorpusFiles() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(fs::path(TPFIT_DATA_DIR) / "gcode")) {
+    const std::string ext = e.path().extension().string();
+    if (ext == ".nc" || ext == ".ngc" || ext == ".gcode") names.push_back(e.path().filename());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, CorpusBand, ::testing::ValuesIn(CorpusFiles()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string n = info.param;
+                           for (char& c : n) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace tpfit
