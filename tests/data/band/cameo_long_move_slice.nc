@@ -1,4 +1,4 @@
-(slice of data/gcode/camotics_cameo_relief_raster.nc lines 18230-18350 (CAMotics examples/cameo/cameo.nc, GPL-2.0-or-later); the straight 4.1 mm move N18290-N18291 at Y-1.203 is where a fit once rose 5.6 mm above the programmed surface)
+(slice of data/gcode/camotics_cameo_relief_raster.nc lines 18230-18350, from CAMotics examples/cameo/cameo.nc, GPL-2.0-or-later. The straight 4.1 mm move N18290-N18291 at Y-1.203 is where a fit once rose 5.6 mm above the programmed surface)
 G17 G21 G90
 G0 Z5
 G0 X60.75 Y-1.203

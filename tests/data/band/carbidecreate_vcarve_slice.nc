@@ -1,4 +1,4 @@
-(slice of data/gcode/gsender_carbidecreate_vcarve.nc lines 2040-2110 (Sienci-Labs/gsender examples/gcode/KB-63 test.nc, GPL-3.0); the move on lines 2072-2073 is where a fit once cut 0.7 mm too deep)
+(slice of data/gcode/gsender_carbidecreate_vcarve.nc lines 2040-2110, from Sienci-Labs/gsender examples/gcode/KB-63 test.nc, GPL-3.0. The move on lines 2072-2073 is where a fit once cut 0.7 mm too deep)
 G17 G21 G90
 G0 Z5
 G0 X-11.957 Y120.823
