@@ -129,6 +129,11 @@ int RunFit(const std::vector<std::string>& args) {
       !s.ok()) {
     return Fail(s);
   }
+  // Dialects that print every cubic as a spline take no chord share.
+  if (dialect == SplineDialect::kSinumerik || dialect == SplineDialect::kFanuc) {
+    options.spline_output = true;
+    options.printing_error_mm = 2.0 * ControlPointPrintingErrorMm(dialect_options.format);
+  }
 
   const ToolPath& toolpath = program.toolpath;
   std::cerr << "tpfit fit: " << input << ": " << toolpath.runs.size() << " G1 runs, "

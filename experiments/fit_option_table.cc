@@ -77,6 +77,52 @@ std::vector<FitOptionBinding> MakeBindings() {
   std::vector<FitOptionBinding> t;
   t.push_back(Double("tolerance_mm", 1e-6, 100.0, "tolerance band half-width (mm)",
                      FIELD(tolerance_mm)));
+  t.push_back(Choice<FitMethod>("pipeline.method",
+                                "paper: the published pipeline (subsections, smoothing, pre-fit, "
+                                "blends); span: spans between real corners fitted whole",
+                                {"paper", "span"}, {FitMethod::kPaper, FitMethod::kSpan},
+                                FIELD(method)));
+  t.push_back(Double("corners.abs_angle_rad", 0.01, 3.1,
+                     "span method: turning angle above which a vertex may be a corner (rad)",
+                     FIELD(span.corners.abs_angle_rad)));
+  t.push_back(Double("corners.baseline_tolerances", 0.0, 1e4,
+                     "span method: length of the wide corner test's chords (tolerances)",
+                     FIELD(span.corners.baseline_tolerances)));
+  t.push_back(Double("corners.wide_angle_fraction", 0.01, 1.0,
+                     "span method: wide turning angle needed, fraction of abs_angle_rad",
+                     FIELD(span.corners.wide_angle_fraction)));
+  t.push_back(Double("span.bend_weight", 0.0, 1e6,
+                     "span method: C2 bend energy weight (dimensionless, similarity scaling)",
+                     FIELD(span.c2_fit.fit.bend_weight)));
+  t.push_back(Double("span.stretch_weight", 0.0, 1e6,
+                     "span method: C2 stretch energy weight (dimensionless, similarity scaling)",
+                     FIELD(span.c2_fit.fit.stretch_weight)));
+  t.push_back(Double("span.torsion_weight", 0.0, 1e6,
+                     "span method: C2 torsion(-proxy) weight (dimensionless, similarity scaling)",
+                     FIELD(span.c2_fit.fit.torsion_weight)));
+  t.push_back(Double("span.initial_control_points_per_point", 0.0, 1.0,
+                     "span method: control points per data point of the first knot vector",
+                     FIELD(span.c2_fit.initial_control_points_per_point)));
+  t.push_back(Bool("span.warm_start_parameters",
+                   "span method: each knot vector starts from the re-projected parameters",
+                   FIELD(span.c2_fit.warm_start_parameters)));
+  t.push_back(Choice<KnotInsertion>("span.knot_insertion", "span method: where knots go",
+                                    {"span_midpoint", "worst_point"},
+                                    {KnotInsertion::kSpanMidpoint, KnotInsertion::kWorstPoint},
+                                    FIELD(span.c2_fit.insertion)));
+  t.push_back(Choice<KnotStrategy>("span.knots", "span method: knot vector strategy",
+                                   {"uniform", "averaging", "adaptive"},
+                                   {KnotStrategy::kUniform, KnotStrategy::kAveraging,
+                                    KnotStrategy::kAdaptive},
+                                   FIELD(span.c2_fit.knot_strategy)));
+  t.push_back(Int("span.max_splits", 0, 30, "span method: halvings of a span whose fit misses",
+                  FIELD(span.max_splits)));
+  t.push_back(Double("band.long_segment_factor", 0.0, 1e3,
+                     "samples on segments longer than this x the median segment; 0: none",
+                     FIELD(band.long_segment_factor)));
+  t.push_back(Int("band.max_refinements", 0, 20,
+                  "re-fits with more samples where a curve leaves the band",
+                  FIELD(band.max_refinements)));
   t.push_back(Double("chord_share", 0.01, 0.9, "share of the tolerance for output chords",
                      FIELD(chord_share)));
   t.push_back(Double("smoothing_share", 0.01, 0.9,

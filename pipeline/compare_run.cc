@@ -134,7 +134,7 @@ Status MakeCompareMethods(const std::vector<std::string>& names,
                           std::vector<CompareMethod>* methods) {
   methods->clear();
   for (const std::string& name : names) {
-    std::unique_ptr<CurveFitter> fitter = MakeFitter(name, options.c2_fit);
+    std::unique_ptr<CurveFitter> fitter = MakeFitter(name, options.C2FitOptions());
     if (fitter == nullptr) {
       std::string known;
       for (const std::string& n : FitterNames()) known += (known.empty() ? "" : ", ") + n;

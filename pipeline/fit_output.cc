@@ -48,6 +48,8 @@ BSplineCurve PrintedSpline(BSplineCurve curve, const GcodeFormat& format) {
 
 }  // namespace
 
+double ControlPointPrintingErrorMm(const GcodeFormat& format) { return PrintingErrorMm(format); }
+
 Status MakeDialectOptions(const Program& program, const FitPipelineOptions& options,
                           SplineDialect dialect, int coordinate_decimals,
                           SplineDialectOptions* out) {

@@ -27,6 +27,12 @@ struct RunOutput {
                                         SplineDialect dialect, int coordinate_decimals,
                                         SplineDialectOptions* out);
 
+// Largest distance printing moves a point (mm): half a unit of the last
+// decimal on each axis. A spline moves by at most this too (its basis
+// functions sum to one); in another unit system a run may round coarser,
+// hence callers keep a margin.
+double ControlPointPrintingErrorMm(const GcodeFormat& format);
+
 // Whether a fitted run replaces its G1 blocks: it has at least one spline
 // piece (degree >= 2; any fitter's) and at least `min_run_moves` moves.
 // Otherwise it passes through unchanged.

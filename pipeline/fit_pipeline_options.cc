@@ -25,6 +25,51 @@ CeresCurveFitterOptions DefaultC2FitOptions() {
   return o;
 }
 
+CeresCurveFitterOptions DefaultSpanC2FitOptions() {
+  CeresCurveFitterOptions o = DefaultC2FitOptions();
+  o.weight_scaling = EnergyWeightScaling::kSimilarity;
+  // Measured on the butterfly at 2x its chordal tolerance (tests/pipeline):
+  // any fairing weight that matters pulls the curve off the band and buys
+  // knots (bend 0.001: 1416 control points against 758 at 0); the
+  // two-sided band itself bounds the wiggle between points.
+  o.fit.bend_weight = 0.0;
+  o.max_control_points = 100000;
+  o.max_rounds = 60;
+  // A whole span starts with a few knots (a 4-point start on a long span is
+  // so far off that its re-projected parameters fold over) and keeps the
+  // re-projected parameters between knot vectors while they stay ordered.
+  o.initial_control_points_per_point = 0.03;
+  return o;
+}
+
+const char* FitMethodName(FitMethod m) {
+  switch (m) {
+    case FitMethod::kPaper:
+      return "paper";
+    case FitMethod::kSpan:
+      return "span";
+  }
+  return "?";
+}
+
+bool ParseFitMethod(const std::string& name, FitMethod* out) {
+  for (FitMethod m : {FitMethod::kPaper, FitMethod::kSpan}) {
+    if (name == FitMethodName(m)) {
+      *out = m;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool SpanMethodOptions::IsValid(std::string* why) const {
+  if (max_splits < 0 || max_splits > 30 || min_split_points < 2) {
+    if (why != nullptr) *why = "span.max_splits must be in [0, 30], span.min_split_points >= 2";
+    return false;
+  }
+  return corners.IsValid(why) && c2_fit.IsValid(why);
+}
+
 bool FitPipelineOptions::IsValid(std::string* why) const {
   auto fail = [why](const std::string& w) {
     if (why != nullptr) *why = w;
@@ -34,6 +79,9 @@ bool FitPipelineOptions::IsValid(std::string* why) const {
     return fail("tolerance_mm must be a positive number");
   }
   if (!(chord_share > 0.0 && chord_share < 1.0)) return fail("chord_share must be in (0, 1)");
+  if (!(printing_error_mm >= 0.0 && printing_error_mm < 0.5 * tolerance_mm)) {
+    return fail("printing_error_mm must be in [0, tolerance_mm / 2): use more decimals");
+  }
   if (!(smoothing_share > 0.0 && smoothing_share <= 1.0)) {
     return fail("smoothing_share must be in (0, 1]");
   }
@@ -54,7 +102,7 @@ bool FitPipelineOptions::IsValid(std::string* why) const {
   if (fitter != "ceres" && fitter != "occ-bsc" && fitter != "occ-p2b" && fitter != "occ-var") {
     return fail("unknown fitter '" + fitter + "'");
   }
-  return preprocess.IsValid(why) && band.IsValid(why) && prefit.fit.IsValid(why) && c2_fit.IsValid(why) &&
+  return preprocess.IsValid(why) && band.IsValid(why) && span.IsValid(why) && prefit.fit.IsValid(why) && c2_fit.IsValid(why) &&
          blend.IsValid(why);
 }
 

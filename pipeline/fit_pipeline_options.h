@@ -7,6 +7,7 @@
 #include <string>
 
 #include "pipeline/band_fit.h"
+#include "pipeline/corner_breaks.h"
 #include "pipeline/preprocess_options.h"
 #include "solvers/blend_options.h"
 #include "solvers/ceres_curve_fitter.h"
@@ -45,7 +46,36 @@ struct ResampleOptions {
   int density_stations_per_span = 8;   // curvature stations per B-Spline0 span
 };
 
+// Which pipeline fits the runs.
+enum class FitMethod {
+  // The paper as published (plus the two-sided band): hard break points of
+  // section 2.2, subsections of 10-30 points, smoothing, pre-fit,
+  // re-sampling, one C2 fit per subsection, G2 blends at soft breaks.
+  kPaper,
+  // Spans between real corners fitted whole (pipeline/span_fit.h).
+  kSpan,
+};
+const char* FitMethodName(FitMethod m);
+bool ParseFitMethod(const std::string& name, FitMethod* out);
+
+CeresCurveFitterOptions DefaultSpanC2FitOptions();
+
+struct SpanMethodOptions {
+  CornerBreakOptions corners;
+  // A span whose fit misses is halved at most this many levels deep before
+  // its pieces stay G1 (count).
+  int max_splits = 6;
+  // Halves are made only while each keeps at least this many points (count).
+  int min_split_points = 4;
+  // The C2 fitter of whole spans: similarity-invariant energy scaling
+  // (solvers/energy_weight_scaling.h) and a cap sized for long spans.
+  CeresCurveFitterOptions c2_fit = DefaultSpanC2FitOptions();
+  bool IsValid(std::string* why) const;
+};
+
 struct FitPipelineOptions {
+  FitMethod method = FitMethod::kSpan;
+  SpanMethodOptions span;  // method = span
   // The tolerance band (mm), both ways: every input G01 point within this
   // distance of the output path, and every point of the output path within
   // it of the input polyline.
@@ -80,8 +110,21 @@ struct FitPipelineOptions {
   // is identical for any count.
   int threads = 0;
 
+  // The Ceres options of the C2 stage for the chosen method.
+  const CeresCurveFitterOptions& C2FitOptions() const {
+    return method == FitMethod::kSpan ? span.c2_fit : c2_fit;
+  }
+  // Set by the caller that knows the dialect: the output prints splines
+  // (sinumerik, fanuc), so no chord share is taken; only the printing
+  // round-off of the control points (mm) is kept back. The chord share
+  // applies only where chords are printed.
+  bool spline_output = false;
+  double printing_error_mm = 0.0;
+
   // The tolerance the curves must meet.
-  double FitToleranceMm() const { return tolerance_mm * (1.0 - chord_share); }
+  double FitToleranceMm() const {
+    return spline_output ? tolerance_mm - printing_error_mm : tolerance_mm * (1.0 - chord_share);
+  }
   bool IsValid(std::string* why) const;
 };
 

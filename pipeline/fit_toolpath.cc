@@ -16,7 +16,7 @@ ToolPathFitResult FitToolPath(const ToolPath& toolpath, const FitPipelineOptions
   std::string why;
   CHECK(options.IsValid(&why)) << why;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::unique_ptr<CurveFitter> fitter = MakeFitter(options.fitter, options.c2_fit);
+  const std::unique_ptr<CurveFitter> fitter = MakeFitter(options.fitter, options.C2FitOptions());
   CHECK(fitter != nullptr) << "fitter " << options.fitter << " is not built in";
   const std::size_t num_runs = toolpath.runs.size();
 

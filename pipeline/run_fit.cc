@@ -5,42 +5,14 @@
 #include <chrono>
 
 #include "pipeline/blend_stage.h"
+#include "pipeline/path_tangent.h"
+#include "pipeline/span_fit.h"
 
 namespace tpfit {
 namespace {
 
 double SecondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// The tangent both neighbours are given at a soft break: the derivative at
-// the break of a least-squares quadratic through the points within
-// `half_window` positions on either side (chord-length parameter). A
-// three-point estimate would carry the points' noise straight into the
-// tangent, and a tangent off by e rad pulls a piece of length L off by ~e L.
-Eigen::Vector3d SoftBreakTangent(const std::vector<Eigen::Vector3d>& points, std::size_t at,
-                                 int half_window) {
-  const std::size_t lo = at >= static_cast<std::size_t>(half_window) ? at - half_window : 0;
-  const std::size_t hi = std::min(points.size() - 1, at + half_window);
-  const int n = static_cast<int>(hi - lo + 1);
-  Eigen::MatrixXd a(n, 3);
-  Eigen::MatrixXd b(n, 3);
-  double s = 0.0;
-  std::vector<double> param(n);
-  for (std::size_t i = lo; i <= hi; ++i) {
-    if (i > lo) s += (points[i] - points[i - 1]).norm();
-    param[i - lo] = s;
-  }
-  const double s0 = param[at - lo];
-  const double scale = std::max(param.back(), 1e-12);
-  for (int k = 0; k < n; ++k) {
-    const double t = (param[k] - s0) / scale;
-    a.row(k) << 1.0, t, t * t;
-    b.row(k) = points[lo + k].transpose();
-  }
-  const Eigen::MatrixXd coeff = a.colPivHouseholderQr().solve(b);
-  const Eigen::Vector3d d = coeff.row(1).transpose();
-  return d.norm() > 0.0 ? d.normalized() : Eigen::Vector3d::Zero();
 }
 
 }  // namespace
@@ -78,7 +50,12 @@ void AccumulateStats(const RunFitStats& s, RunFitStats* total) {
 
 RunPlan PlanRun(const G1Run& run, const FitPipelineOptions& options) {
   RunPlan plan;
+  plan.method = options.method;
   plan.pre = PreprocessRun(run, options.preprocess);
+  if (plan.method == FitMethod::kSpan) {
+    plan.spans = PlanCornerSpans(plan.pre, run, options);
+    return plan;
+  }
   const std::vector<Subsection>& subs = plan.pre.subsections;
   for (std::size_t s = 0; s < subs.size(); ++s) {
     if (s == 0 || subs[s].starts_at_hbp) {
@@ -102,11 +79,25 @@ SpanFitResult FitSpan(const G1Run& run, const RunPlan& plan, std::size_t span_in
   const RunPlan::Span& span = plan.spans[span_index];
   const PreprocessedRun& pre = plan.pre;
   SpanFitResult out;
+  if (plan.method == FitMethod::kSpan) {
+    out = FitWholeSpan(plan, span, options, c2_fitter);
+    out.stats.fit_s = SecondsSince(t0);
+    if (options.blend_enabled) {
+      const auto tb = std::chrono::steady_clock::now();
+      BlendSoftBreaks(options, pre.reduced_points, pre.hbp.reduced_indices, &out.pieces,
+                      &out.stats, &out.notes);
+      out.stats.blend_s = SecondsSince(tb);
+    }
+    for (const FittedPiece& p : out.pieces) {
+      if (p.curve.degree >= 2) out.stats.control_points += p.curve.control_points.size();
+    }
+    return out;
+  }
   // Tangents at the soft breaks inside the span, shared by both neighbours.
   std::vector<Eigen::Vector3d> tangents;
   for (std::size_t s = span.first_subsection; s < span.last_subsection; ++s) {
     tangents.push_back(options.soft_break_tangent_window > 0
-                           ? SoftBreakTangent(pre.reduced_points, pre.subsections[s].last,
+                           ? LeastSquaresTangent(pre.reduced_points, pre.subsections[s].last,
                                               options.soft_break_tangent_window)
                            : Eigen::Vector3d::Zero());
   }
@@ -177,8 +168,12 @@ RunFitResult AssembleRun(const G1Run& run, const RunPlan& plan, std::vector<Span
   RunFitResult result;
   result.stats.input_points = run.points_mm.size();
   result.stats.reduced_points = plan.pre.reduced_points.size();
-  result.stats.hbps = plan.pre.hbp.hbp_positions.size();
-  result.stats.subsections = plan.pre.subsections.size();
+  if (plan.method == FitMethod::kPaper) {
+    result.stats.hbps = plan.pre.hbp.hbp_positions.size();
+    result.stats.subsections = plan.pre.subsections.size();
+  } else {
+    result.stats.hbps = plan.spans.size() + 1;  // corners, feed changes, both run ends
+  }
   result.stats.preprocess_s = plan.pre.stats.hbp_time_s + plan.pre.stats.subsection_time_s +
                               plan.pre.stats.smoothing_time_s;
   for (SpanFitResult& s : spans) {

@@ -74,11 +74,14 @@ struct RunPlan {
   // Per hard-break span: its subsections [first, last] (indices into
   // pre.subsections, inclusive) and feed.
   struct Span {
-    std::size_t first_subsection = 0;
+    std::size_t first_subsection = 0;  // paper method
     std::size_t last_subsection = 0;
+    std::size_t first_point = 0;  // span method: positions in pre.reduced_points
+    std::size_t last_point = 0;
     double feed_mm_per_min = 0.0;
   };
   std::vector<Span> spans;
+  FitMethod method = FitMethod::kPaper;
 };
 
 struct SpanFitResult {

@@ -78,6 +78,9 @@ bool CeresCurveFitterOptions::IsValid(std::string* why) const {
     return fail("max_control_points < initial_control_points");
   }
   if (max_rounds < 1) return fail("max_rounds < 1");
+  if (!(initial_control_points_per_point >= 0.0 && initial_control_points_per_point <= 1.0)) {
+    return fail("initial_control_points_per_point must be in [0, 1]");
+  }
   if (!(growth_factor > 1.0)) return fail("growth_factor must be > 1");
   if (!(min_insertion_span_fraction >= 0.0 && min_insertion_span_fraction < 0.5)) {
     return fail("min_insertion_span_fraction must be in [0, 0.5)");
@@ -113,6 +116,13 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
   }
   const std::vector<double> chord_parameters = input.parameters;
   int num_cp = options_.initial_control_points;
+  if (options_.initial_control_points_per_point > 0.0) {
+    const int wanted = static_cast<int>(
+        std::ceil(options_.initial_control_points_per_point * input.points.size()));
+    num_cp = std::max(num_cp, wanted);
+    if (request.max_control_points > 0) num_cp = std::min(num_cp, request.max_control_points);
+    num_cp = std::max(num_cp, kDegree + 1);
+  }
   input.knots = GlobalKnots(options_.knot_strategy, chord_parameters, num_cp);
   ControlPointFitOptions fit_options = options_.fit;
   if (options_.scale_energy_weights) {
@@ -120,7 +130,8 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     for (std::size_t i = 1; i < input.points.size(); ++i) {
       length += (input.points[i] - input.points[i - 1]).norm();
     }
-    fit_options = WithScaledEnergyWeights(options_.fit, request.tolerance_mm, length);
+    fit_options = WithScaledEnergyWeights(options_.fit, request.tolerance_mm, length,
+                                          options_.weight_scaling);
   }
   if (options_.stop_rounds_at_tolerance) fit_options.target_residual_mm = request.tolerance_mm;
   for (int round = 1;; ++round) {
@@ -160,7 +171,12 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
       return finish(result);
     }
     input.knots = std::move(next);
-    input.parameters = fit.parameters;  // warm start: the re-projected u_i
+    // Warm start: the re-projected u_i, unless they fold over (ordered data
+    // must keep ordered parameters: a point projected back onto an earlier
+    // part of a coarse curve never recovers); else chord length again.
+    const bool ordered = std::is_sorted(fit.parameters.begin(), fit.parameters.end());
+    input.parameters =
+        options_.warm_start_parameters && ordered ? fit.parameters : chord_parameters;
   }
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "solvers/control_point_fit.h"
+#include "solvers/energy_weight_scaling.h"
 #include "solvers/curve_fitter.h"
 
 namespace tpfit {
@@ -31,6 +32,13 @@ struct CeresCurveFitterOptions {
   KnotStrategy knot_strategy = KnotStrategy::kAdaptive;
   KnotInsertion insertion = KnotInsertion::kSpanMidpoint;  // kAdaptive only
   int initial_control_points = 4;  // count (>= 4) of the first round
+  // When > 0, the first round has at least this many control points per
+  // data point (long spans: a 4-point start is so far off that re-projected
+  // parameters fold over and never recover).
+  double initial_control_points_per_point = 0.0;
+  // Each new knot vector starts from the previous round's re-projected
+  // parameters (true) or from the chord-length parameters (false).
+  bool warm_start_parameters = true;
   int max_control_points = 200;    // cap (count); exceeding it fails the fit
   int max_rounds = 40;             // cap on refinement rounds (count)
   double growth_factor = 1.5;      // kUniform/kAveraging: control points x this per round (> 1)
@@ -41,6 +49,8 @@ struct CeresCurveFitterOptions {
   // by tolerance^2 / L^(2k) per request (solvers/energy_weight_scaling.h),
   // L the chord length of the request's points. Off: raw weights.
   bool scale_energy_weights = false;
+  // How the dimensionless weights are scaled (solvers/energy_weight_scaling.h).
+  EnergyWeightScaling weight_scaling = EnergyWeightScaling::kLengthPowers;
   // End the foot-point rounds of a knot vector as soon as every point is
   // within the request's tolerance (fit.target_residual_mm = tolerance): the
   // knot vector is accepted then whatever further rounds would do.

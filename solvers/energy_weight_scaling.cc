@@ -2,12 +2,29 @@
 
 namespace tpfit {
 
+const char* EnergyWeightScalingName(EnergyWeightScaling s) {
+  switch (s) {
+    case EnergyWeightScaling::kLengthPowers:
+      return "length_powers";
+    case EnergyWeightScaling::kSimilarity:
+      return "similarity";
+  }
+  return "?";
+}
+
 ControlPointFitOptions WithScaledEnergyWeights(const ControlPointFitOptions& options,
-                                               double tolerance_mm, double length_mm) {
+                                               double tolerance_mm, double length_mm,
+                                               EnergyWeightScaling scaling) {
   ControlPointFitOptions scaled = options;
   if (!(length_mm > 0.0)) return scaled;
   const double t2 = tolerance_mm * tolerance_mm;
   const double l2 = length_mm * length_mm;
+  if (scaling == EnergyWeightScaling::kSimilarity) {
+    scaled.stretch_weight = options.stretch_weight * t2 / l2;
+    scaled.bend_weight = options.bend_weight * t2 / l2;
+    scaled.torsion_weight = options.torsion_weight * t2 / l2;
+    return scaled;
+  }
   scaled.stretch_weight = options.stretch_weight * t2 / l2;
   scaled.bend_weight = options.bend_weight * t2 / (l2 * l2);
   scaled.torsion_weight = options.torsion_weight * t2 / (l2 * l2 * l2);

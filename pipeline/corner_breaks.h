@@ -1,0 +1,42 @@
+#pragma once
+// Hard breaks of the span method: only where the path really has a corner.
+// The paper's HBPs also break at long lines, uneven spacing and compound
+// candidates, and tolerance-level noise alone turns short segments by tens
+// of degrees, so runs fall apart into pieces of a few points that stay G1.
+// Here a vertex is a corner when its turning angle exceeds abs_angle_rad AND
+// the path still turns by at least wide_angle_fraction of that when measured
+// over chords at least `baseline` long on either side (baseline =
+// baseline_tolerances x the tolerance, and at least the two neighbouring
+// segments): noise of size d rotates a chord of length w by about d / w, so
+// on the wide chords it cannot fake a corner, while a real corner keeps its
+// angle. A long line is no break by itself: it is one where its direction
+// changes. Run ends and feed changes are always breaks.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace tpfit {
+
+struct CornerBreakOptions {
+  // Turning angle above which a vertex may be a corner (rad); 0.6 rad = 34
+  // deg, the paper method's isAbsHBP threshold.
+  double abs_angle_rad = 0.6;
+  // Chords of the wide test are at least this many tolerances long
+  // (dimensionless).
+  double baseline_tolerances = 10.0;
+  // The wide turning angle must reach this fraction of abs_angle_rad
+  // (dimensionless, in (0, 1]).
+  double wide_angle_fraction = 0.5;
+  bool IsValid(std::string* why) const;
+};
+
+// Positions in `points` of the breaks, ascending: 0, every corner, every
+// position in `forced` (feed changes), and points.size() - 1.
+std::vector<std::size_t> IdentifyCornerBreaks(const std::vector<Eigen::Vector3d>& points,
+                                              const std::vector<std::size_t>& forced,
+                                              double tolerance_mm,
+                                              const CornerBreakOptions& options);
+
+}  // namespace tpfit

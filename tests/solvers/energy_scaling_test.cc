@@ -1,0 +1,83 @@
+// The energy weight scalings of solvers/energy_weight_scaling.h: with the
+// similarity scaling, points and tolerance scaled by lambda give the same
+// fit scaled by lambda; the paper method's length powers do not (bend is
+// 1/L^2 too strong, so a weight that matters at one scale vanishes at
+// another).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "solvers/ceres_curve_fitter.h"
+
+namespace tpfit {
+namespace {
+
+// A noisy arc: 60 points, radius 8 mm, noise 0.02 mm.
+std::vector<Eigen::Vector3d> NoisyArc(double scale) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  std::vector<Eigen::Vector3d> p;
+  for (int i = 0; i < 60; ++i) {
+    const double a = 1.5 * i / 59.0;
+    p.emplace_back(8 * std::cos(a) + noise(rng), 8 * std::sin(a) + noise(rng), 0.3 * a);
+  }
+  for (Eigen::Vector3d& q : p) q *= scale;
+  return p;
+}
+
+CeresCurveFitterOptions Options(EnergyWeightScaling scaling, double bend) {
+  CeresCurveFitterOptions o;
+  o.scale_energy_weights = true;
+  o.weight_scaling = scaling;
+  o.fit.bend_weight = bend;
+  o.fit.stretch_weight = 0.01;
+  // A fixed knot vector (no refinement decisions that could flip on round-off).
+  o.knot_strategy = KnotStrategy::kUniform;
+  o.initial_control_points = 12;
+  o.max_control_points = 12;
+  o.max_rounds = 1;
+  return o;
+}
+
+BSplineCurve FitAt(double scale, const CeresCurveFitterOptions& o) {
+  FitRequest r;
+  r.points = NoisyArc(scale);
+  r.tolerance_mm = 0.05 * scale;
+  const FitResult f = CeresCurveFitter(o).Fit(r);
+  // One round at 12 control points may stay above the tolerance: the curve
+  // is what is compared.
+  EXPECT_EQ(f.curve.NumControlPoints(), 12) << f.message;
+  return f.curve;
+}
+
+double MaxControlPointGap(const BSplineCurve& a, const BSplineCurve& b, double scale_b) {
+  double worst = 0.0;
+  for (int i = 0; i < a.NumControlPoints(); ++i) {
+    worst = std::max(worst, (a.control_points[i] - b.control_points[i] / scale_b).norm());
+  }
+  return worst;
+}
+
+TEST(EnergyWeightScaling, SimilarityScalingGivesTheSameFitScaled) {
+  const CeresCurveFitterOptions o = Options(EnergyWeightScaling::kSimilarity, 1.0);
+  const BSplineCurve base = FitAt(1.0, o);
+  for (double lambda : {0.1, 10.0}) {
+    const BSplineCurve scaled = FitAt(lambda, o);
+    EXPECT_LT(MaxControlPointGap(base, scaled, lambda), 1e-6) << "lambda " << lambda;
+  }
+  // The weight matters: without it the fit differs.
+  const BSplineCurve unfaired = FitAt(1.0, Options(EnergyWeightScaling::kSimilarity, 0.0));
+  EXPECT_GT(MaxControlPointGap(base, unfaired, 1.0), 1e-3);
+}
+
+TEST(EnergyWeightScaling, LengthPowersAreNotScaleInvariant) {
+  const CeresCurveFitterOptions o = Options(EnergyWeightScaling::kLengthPowers, 1.0);
+  const BSplineCurve base = FitAt(1.0, o);
+  const BSplineCurve scaled = FitAt(10.0, o);
+  EXPECT_GT(MaxControlPointGap(base, scaled, 10.0), 1e-3);
+}
+
+}  // namespace
+}  // namespace tpfit
