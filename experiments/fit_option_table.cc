@@ -115,6 +115,9 @@ std::vector<FitOptionBinding> MakeBindings() {
                                    {KnotStrategy::kUniform, KnotStrategy::kAveraging,
                                     KnotStrategy::kAdaptive},
                                    FIELD(span.c2_fit.knot_strategy)));
+  t.push_back(Double("span.max_curvature_ratio", 1e-3, 1e6,
+                     "span method: reject a span fit sharper than this x its points' curvature",
+                     FIELD(span.max_curvature_ratio)));
   t.push_back(Int("span.max_splits", 0, 30, "span method: halvings of a span whose fit misses",
                   FIELD(span.max_splits)));
   t.push_back(Double("band.long_segment_factor", 0.0, 1e3,

@@ -67,6 +67,10 @@ struct SpanMethodOptions {
   int max_splits = 6;
   // Halves are made only while each keeps at least this many points (count).
   int min_split_points = 4;
+  // A span fit is rejected when its max curvature exceeds this multiple of
+  // the points' own discrete curvature (dimensionless): a curve may loop or
+  // kink inside a wide band, and one sharper than its input gains nothing.
+  double max_curvature_ratio = 1.5;
   // The C2 fitter of whole spans: similarity-invariant energy scaling
   // (solvers/energy_weight_scaling.h) and a cap sized for long spans.
   CeresCurveFitterOptions c2_fit = DefaultSpanC2FitOptions();

@@ -1,9 +1,11 @@
 #include "pipeline/span_fit.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <optional>
 
 #include "geometry/curve_polyline_bound.h"
+#include "geometry/frenet.h"
 #include "pipeline/band_fit.h"
 #include "pipeline/blend_stage.h"
 #include "pipeline/corner_breaks.h"
@@ -12,6 +14,38 @@
 
 namespace tpfit {
 namespace {
+
+// Largest discrete curvature of the points, 2 sin(theta_i) / |P_{i+1} -
+// P_{i-1}| (the evaluation's estimator of a G01 path), at least the
+// curvature of a circle through the span's ends of radius equal to its
+// chord (so a straight span still admits a gentle curve).
+double PolylineCurvatureCeiling(const std::vector<Eigen::Vector3d>& p) {
+  double k = 0.0;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const Eigen::Vector3d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
+    const double base = (p[i + 1] - p[i - 1]).norm();
+    if (!(a.norm() > 0.0) || !(b.norm() > 0.0) || !(base > 0.0)) continue;
+    const double sine = a.cross(b).norm() / (a.norm() * b.norm());
+    k = std::max(k, 2.0 * sine / base);
+  }
+  const double chord = (p.back() - p.front()).norm();
+  return chord > 0.0 ? std::max(k, 1.0 / chord) : k;
+}
+
+// Largest curvature of a cubic, sampled per knot span.
+double SampledMaxCurvature(const BSplineCurve& c) {
+  constexpr int kPerSpan = 8;
+  const std::vector<double> b = c.Breakpoints();
+  double k = 0.0;
+  Eigen::Vector3d d[3];
+  for (std::size_t s = 0; s + 1 < b.size(); ++s) {
+    for (int j = 0; j <= kPerSpan; ++j) {
+      c.EvaluateDerivatives(b[s] + (b[s + 1] - b[s]) * j / kPerSpan, 2, d);
+      k = std::max(k, Curvature(d[1], d[2]));
+    }
+  }
+  return k;
+}
 
 struct RangeFitter {
   const RunPlan& plan;
@@ -57,7 +91,17 @@ struct RangeFitter {
         return std::nullopt;
       }
       const BandDeviation band = MeasureBand(fit.curve, field, tolerance);
-      if (band.Within(tolerance)) return fit.curve;
+      if (band.Within(tolerance)) {
+        // A curve inside a wide band can still loop or kink within it; one
+        // that turns sharper than the G01 points themselves is no gain.
+        const double ceiling = options.span.max_curvature_ratio * PolylineCurvatureCeiling(points);
+        const double k = SampledMaxCurvature(fit.curve);
+        if (k <= ceiling) return fit.curve;
+        *why = "max curvature " + std::to_string(k) + " 1/mm above the points' " +
+               std::to_string(ceiling);
+        ++out->stats.span_rejected_curvature;
+        return std::nullopt;
+      }
       const bool points_off = band.points_mm > tolerance;
       if (points_off || round >= options.band.max_refinements ||
           !sampling.RefineWhere(fit.curve, band.outside, field)) {
