@@ -174,7 +174,12 @@ Status RunComparison(const Program& program, const FitPipelineOptions& options,
   ParallelFor(runs.size(), options.threads,
               [&](std::size_t k) { plans[k] = PlanRun(toolpath.runs[runs[k]], options); });
   result->preprocess_seconds = SecondsSince(t0);
-  for (const RunPlan& p : plans) result->subsections += p.pre.subsections.size();
+  // The shared units: the paper's subsections, or the span method's spans
+  // (which a method may halve further when its fit misses).
+  for (const RunPlan& p : plans) {
+    result->subsections +=
+        p.method == FitMethod::kPaper ? p.pre.subsections.size() : p.spans.size();
+  }
 
   for (const CompareMethod& method : methods) {
     CHECK(method.fitter != nullptr) << method.name;
@@ -186,7 +191,9 @@ Status RunComparison(const Program& program, const FitPipelineOptions& options,
       m.fit_seconds.push_back(m.fit.seconds);
       // Same subsections for every method and repeat: the plans are shared,
       // and assembly reports the subsection count of the plan it used.
-      CHECK_EQ(m.fit.totals.subsections, result->subsections) << method.name;
+      if (options.method == FitMethod::kPaper) {
+        CHECK_EQ(m.fit.totals.subsections, result->subsections) << method.name;
+      }
     }
     m.median_fit_seconds = Median(m.fit_seconds);
     // A failing call repeats identically in every repeat; count one repeat.

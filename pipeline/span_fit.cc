@@ -19,7 +19,7 @@ namespace {
 // P_{i-1}| (the evaluation's estimator of a G01 path), at least the
 // curvature of a circle through the span's ends of radius equal to its
 // chord (so a straight span still admits a gentle curve).
-double PolylineCurvatureCeiling(const std::vector<Eigen::Vector3d>& p) {
+double PolylineCurvature(const std::vector<Eigen::Vector3d>& p) {
   double k = 0.0;
   for (std::size_t i = 1; i + 1 < p.size(); ++i) {
     const Eigen::Vector3d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
@@ -94,7 +94,16 @@ struct RangeFitter {
       if (band.Within(tolerance)) {
         // A curve inside a wide band can still loop or kink within it; one
         // that turns sharper than the G01 points themselves is no gain.
-        const double ceiling = options.span.max_curvature_ratio * PolylineCurvatureCeiling(points);
+        // A curve that leaves a chord of length h by the tolerance d turns
+        // at about 8 d / h^2: that much is always allowed (h the median
+        // segment), so staying in the band never counts as sharp.
+        std::vector<double> h;
+        for (std::size_t i = 1; i < points.size(); ++i) h.push_back((points[i] - points[i - 1]).norm());
+        std::nth_element(h.begin(), h.begin() + h.size() / 2, h.end());
+        const double median = h[h.size() / 2];
+        const double band_curvature = median > 0.0 ? 8.0 * tolerance / (median * median) : 0.0;
+        const double ceiling =
+            options.span.max_curvature_ratio * PolylineCurvature(points) + band_curvature;
         const double k = SampledMaxCurvature(fit.curve);
         if (k <= ceiling) return fit.curve;
         *why = "max curvature " + std::to_string(k) + " 1/mm above the points' " +
@@ -129,6 +138,9 @@ struct RangeFitter {
         --out->stats.subsections;
         ++out->stats.soft_breaks;
         const std::size_t m = a + (b - a) / 2;
+        out->notes.push_back("points " + std::to_string(plan.pre.hbp.reduced_indices[a]) + "-" +
+                             std::to_string(plan.pre.hbp.reduced_indices[b]) +
+                             " halved: span fit " + why);
         const Eigen::Vector3d t =
             LeastSquaresTangent(plan.pre.reduced_points, m, options.soft_break_tangent_window);
         std::optional<Eigen::Vector3d> mid;
@@ -178,7 +190,20 @@ SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
                            const FitPipelineOptions& options, const CurveFitter& fitter) {
   SpanFitResult out;
   RangeFitter f{plan, options, fitter, span.feed_mm_per_min, &out};
-  f.FitRange(span.first_point, span.last_point, std::nullopt, std::nullopt, 0);
+  // One-sided tangents at the span's ends (from its own points only): a
+  // free cubic end with nothing to fair it curls within the band.
+  std::optional<Eigen::Vector3d> start, end;
+  const std::size_t a = span.first_point, b = span.last_point;
+  if (b - a >= 3 && options.soft_break_tangent_window > 0) {
+    const std::vector<Eigen::Vector3d> points(plan.pre.reduced_points.begin() + a,
+                                              plan.pre.reduced_points.begin() + b + 1);
+    const int w = options.soft_break_tangent_window;
+    const Eigen::Vector3d ts = LeastSquaresTangent(points, 0, w);
+    const Eigen::Vector3d te = LeastSquaresTangent(points, points.size() - 1, w);
+    if (ts.squaredNorm() > 0.0) start = ts;
+    if (te.squaredNorm() > 0.0) end = te;
+  }
+  f.FitRange(a, b, start, end, 0);
   return out;
 }
 

@@ -73,19 +73,22 @@ TEST(BandThroughRs274, EveryOutputFeedPointIsWithinTheToleranceOfTheInputFeedPat
   const fs::path dir = fs::temp_directory_path() / ("tpfit_band_rs274_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
+  for (const char* method : {"span", "paper"}) {
   for (const char* name : {"cameo_long_move_slice.nc", "carbidecreate_vcarve_slice.nc"}) {
     const fs::path input = fs::path(TPFIT_TEST_DATA_DIR) / "band" / name;
     const fs::path output = dir / (std::string("fitted_") + name);
     const std::string cmd = std::string(TPFIT_BINARY) + " fit " + input.string() +
-                            " --tolerance 0.01 -o " + output.string() + " > " +
-                            (dir / "log").string() + " 2>&1";
+                            " --tolerance 0.01 --set pipeline.method=" + method + " -o " +
+                            output.string() + " > " + (dir / "log").string() + " 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadAll(dir / "log");
     const std::vector<Segment> in = FeedSegments(input, dir);
     const std::vector<Segment> out = FeedSegments(output, dir);
     ASSERT_GT(in.size(), 50u);
-    // The fit changed something: otherwise this checks nothing.
-    ASSERT_NE(ReadAll(output).find("X"), std::string::npos);
-    ASSERT_NE(out.size(), in.size()) << name << ": no run was replaced";
+    // The paper method replaces these runs at 0.01 mm (the span method may
+    // keep them, below the files' CAM tolerance): otherwise this checks nothing.
+    if (std::string(method) == "paper") {
+      ASSERT_NE(out.size(), in.size()) << name << ": no run was replaced";
+    }
     double worst = 0.0;
     for (const Segment& s : out) {
       for (int k = 0; k <= kSamplesPerMove; ++k) {
@@ -93,7 +96,8 @@ TEST(BandThroughRs274, EveryOutputFeedPointIsWithinTheToleranceOfTheInputFeedPat
         worst = std::max(worst, DistanceToSegments((1 - t) * s.a + t * s.b, in));
       }
     }
-    EXPECT_LE(worst, kToleranceMm + 2 * kCanonRoundingMm) << name;
+    EXPECT_LE(worst, kToleranceMm + 2 * kCanonRoundingMm) << name << " " << method;
+  }
   }
   fs::remove_all(dir);
 }

@@ -32,7 +32,7 @@ G1Run RunOf(const std::vector<Eigen::Vector3d>& points, double feed = 1000.0) {
 }
 
 RunFitResult Fit(const G1Run& run, const FitPipelineOptions& options) {
-  const auto fitter = MakeFitter(options.fitter, options.c2_fit);
+  const auto fitter = MakeFitter(options.fitter, options.C2FitOptions());
   return FitRun(run, options, *fitter);
 }
 
@@ -60,8 +60,10 @@ std::vector<Eigen::Vector3d> NoisyHelix(std::uint64_t seed) {
   return AddGaussianNoise(h.points, 0.002, seed);
 }
 
+// The paper method's subsections and blends (pipeline.method = paper).
 TEST(FitPipeline, EveryPointOfANoisyHelixIsInsideTheToleranceBand) {
   FitPipelineOptions options;
+  options.method = FitMethod::kPaper;
   options.tolerance_mm = kTolerance;
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const G1Run run = RunOf(NoisyHelix(seed));
@@ -78,6 +80,7 @@ TEST(FitPipeline, EveryPointOfANoisyHelixIsInsideTheToleranceBand) {
 
 TEST(FitPipeline, BlendedSoftBreaksAreG2MeasuredNumerically) {
   FitPipelineOptions options;
+  options.method = FitMethod::kPaper;
   options.tolerance_mm = kTolerance;
   const G1Run run = RunOf(NoisyHelix(7));
   const RunFitResult fit = Fit(run, options);

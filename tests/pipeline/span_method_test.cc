@@ -43,7 +43,9 @@ RunFitResult Fit(const G1Run& run, FitMethod method, double tolerance_mm) {
 TEST(SpanMethod, ASmoothHelixIsOnePieceWithFewControlPointsInsideBothWays) {
   const G1Run run = HelixRun();
   const RunFitResult fit = Fit(run, FitMethod::kSpan, 0.01);
-  ASSERT_EQ(fit.pieces.size(), 1u);
+  std::string notes;
+  for (const std::string& n : fit.notes) notes += n + "\n";
+  ASSERT_EQ(fit.pieces.size(), 1u) << notes;
   const BSplineCurve& c = fit.pieces[0].curve;
   EXPECT_EQ(c.degree, 3);
   EXPECT_LT(c.NumControlPoints() * 4, static_cast<int>(run.points_mm.size()))

@@ -113,9 +113,16 @@ TEST(TwoSidedBand, ReproductionSlicesStayInsideBothWays) {
   for (const char* name : {"cameo_long_move_slice.nc", "carbidecreate_vcarve_slice.nc"}) {
     const Program program = Read(fs::path(TPFIT_TEST_DATA_DIR) / "band" / name);
     for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik}) {
+      // The default (span) method here, which may keep these V-carve and
+      // relief moves as G1 at 0.01 mm (below the files' CAM tolerance); the
+      // paper method below, which replaces them.
       const BandOutcome o = FitAndMeasure(program, 0.01, d);
-      EXPECT_GT(o.replaced_runs, 0u) << name;
       ExpectInsideBothWays(o, 0.01, std::string(name) + " " + SplineDialectName(d));
+      FitPipelineOptions paper = Options(0.01);
+      paper.method = FitMethod::kPaper;
+      const BandOutcome p = Measure(program, FitToolPath(program.toolpath, paper), 0.01, d);
+      EXPECT_GT(p.replaced_runs, 0u) << name;
+      ExpectInsideBothWays(p, 0.01, std::string(name) + " paper " + SplineDialectName(d));
     }
   }
 }
