@@ -27,8 +27,10 @@ Program SmallContour() {
   return program;
 }
 
+// The paper method: its subsections are the units every method shares.
 FitPipelineOptions Options() {
   FitPipelineOptions options;
+  options.method = FitMethod::kPaper;
   options.tolerance_mm = kToleranceMm;
   options.threads = 2;
   return options;
