@@ -64,7 +64,7 @@ struct SpanMethodOptions {
   CornerBreakOptions corners;
   // A span whose fit misses is halved at most this many levels deep before
   // its pieces stay G1 (count).
-  int max_splits = 6;
+  int max_splits = 3;
   // Halves are made only while each keeps at least this many points (count).
   int min_split_points = 4;
   // A span fit is rejected when its max curvature exceeds this multiple of
