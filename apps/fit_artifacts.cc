@@ -25,21 +25,33 @@ Status WriteFitArtifacts(const Program& program, const ToolPathFitResult& fit,
   // evaluations is the k-th replaced run.
   ToolPath replaced;
   replaced.source_name = toolpath.source_name;
+  // The hard breaks are the shape corners of both sides: by index on the
+  // input, by position (kept exactly by the pieces) on the output.
   std::vector<SplinePiece> pieces;
   std::vector<SourceBlockRange> sources;
+  std::vector<std::vector<std::size_t>> input_corners;
+  std::vector<std::vector<Eigen::Vector3d>> output_corners;
   for (std::size_t r = 0; r < fit.runs.size(); ++r) {
     if (!report->run_replaced[r]) continue;
     for (const FittedPiece& p : fit.runs[r].pieces) {
       pieces.push_back({p.curve, p.feed_mm_per_min, replaced.runs.size()});
       sources.push_back({toolpath.runs[r].first_block, toolpath.runs[r].last_block});
     }
+    input_corners.push_back(fit.runs[r].hbp_indices);
+    output_corners.emplace_back();
+    for (std::size_t i : fit.runs[r].hbp_indices) {
+      output_corners.back().push_back(toolpath.runs[r].points_mm[i]);
+    }
     replaced.runs.push_back(toolpath.runs[r]);
   }
   std::cerr << "tpfit fit: evaluating input and output (" << replaced.runs.size()
             << " fitted runs)\n";
-  const PathEvaluation before = EvaluateToolPath(replaced, eval_options, limits);
-  const PathEvaluation after =
-      EvaluateSplinePath(pieces, eval_options, limits, toolpath.source_name);
+  const PathEvaluation before = EvaluateToolPath(replaced, eval_options, limits, &input_corners);
+  // The output is seen at the input's station spacing.
+  EvaluationOptions output_options = eval_options;
+  output_options.station_spacing_mm = before.station_spacing_mm;
+  const PathEvaluation after = EvaluateSplinePath(pieces, output_options, limits,
+                                                  toolpath.source_name, nullptr, &output_corners);
   if (Status s = WriteEvaluationOutputs(before, directory + "/input"); !s.ok()) return s;
   if (Status s = WriteEvaluationOutputs(after, directory + "/output"); !s.ok()) return s;
   report->input_evaluation_json = EvaluationSummaryJson(before);
@@ -53,9 +65,7 @@ Status WriteFitArtifacts(const Program& program, const ToolPathFitResult& fit,
       !s.ok()) {
     return s;
   }
-  const std::string md =
-      FitSummaryMarkdown(*report, before.total.cycle_time_s, after.total.cycle_time_s,
-                         before.total.max_curvature_per_mm, after.total.max_curvature_per_mm);
+  const std::string md = FitSummaryMarkdown(*report, before, after);
   if (Status s = WriteFileAtomically(directory + "/summary.md", md); !s.ok()) return s;
   if (figures) {
     if (Status s = RunPlotScript(std::string(TPFIT_SCRIPTS_DIR) + "/plot_fit.py",

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "evaluation/spline_sampling.h"
+#include "geometry/bspline_kernel.h"
 
 namespace tpfit {
 namespace {
@@ -149,6 +150,19 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
       const double speed_u = d[1].norm();
       const double k = speed_u > 0.0 ? d[1].cross(d[2]).norm() / (speed_u * speed_u * speed_u) : 0.0;
       double limit = RadiusSpeedLimit(k > 0.0 ? 1.0 / k : kInfinity, limits);
+      if (i > 0 && i + 1 < st.u.size() && st.span[i + 1] != st.span[i] && speed_u > 0.0) {
+        // An interior knot of a curve that is only C0 there (a degree-1 G1
+        // fallback) turns like a G01 vertex: junction model with the
+        // tangent of the span that ends at the knot.
+        const BSplineCurve& curve = curves[c];
+        const int span = FindSpan(curve.knots, curve.degree, 0.5 * (st.u[i - 1] + st.u[i]));
+        Eigen::Vector3d left[2];
+        EvaluateSpanDerivatives(curve.knots.data(), curve.degree, span, st.u[i],
+                                &curve.control_points[span - curve.degree], 1, left);
+        if (left[1].norm() > 0.0) {
+          limit = std::min(limit, JunctionSpeedLimit(left[1].normalized(), d[1] / speed_u, limits));
+        }
+      }
       if (i == 0) {
         const Eigen::Vector3d t = speed_u > 0.0 ? Eigen::Vector3d(d[1] / speed_u) : d[1];
         if (station.empty()) {

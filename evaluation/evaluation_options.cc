@@ -34,8 +34,13 @@ bool EvaluationOptions::IsValid(std::string* why) const {
   if (!NonNegativeFinite(dkds_sign_epsilon_per_mm2)) {
     return Fail(why, "dkds_sign_epsilon_per_mm2 must be >= 0");
   }
-  if (spline_samples_per_span < 2) return Fail(why, "spline_samples_per_span must be >= 2");
-  if (!PositiveFinite(spline_max_spacing_mm)) return Fail(why, "spline_max_spacing_mm must be > 0");
+  if (!NonNegativeFinite(station_spacing_mm)) return Fail(why, "station_spacing_mm must be >= 0");
+  if (!PositiveFinite(default_spline_spacing_mm)) {
+    return Fail(why, "default_spline_spacing_mm must be > 0");
+  }
+  if (!(std::isfinite(long_segment_factor) && long_segment_factor > 1.0)) {
+    return Fail(why, "long_segment_factor must be > 1");
+  }
   if (!NonNegativeFinite(knot_curvature_jump_per_mm)) {
     return Fail(why, "knot_curvature_jump_per_mm must be >= 0");
   }

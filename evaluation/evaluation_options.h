@@ -45,13 +45,21 @@ struct EvaluationOptions {
   // sign changes of dk/ds are counted (Kunzli 2010).
   double dkds_sign_epsilon_per_mm2 = 1e-6;
 
-  // Spline sampling rule: each knot span gets
-  // max(spline_samples_per_span, ceil(span length / spline_max_spacing_mm))
-  // equal parameter steps.
-  int spline_samples_per_span = 16;
-  double spline_max_spacing_mm = 0.1;
-  // A curvature-vector jump at a knot or join above this (1/mm) counts as a
-  // C2 break of the spline (curvature vector compared from both sides).
+  // Stations (station_sampling.h): every path is evaluated by the paper's
+  // finite differences on points at most this far apart along it (mm).
+  // 0 derives it: for a G01 path the median segment length after point
+  // reduction (the resolution the CAM system gave the path); for a spline
+  // path evaluated alone, default_spline_spacing_mm. A before/after
+  // comparison passes the input's spacing to the output (PathEvaluation
+  // records the value used).
+  double station_spacing_mm = 0.0;
+  double default_spline_spacing_mm = 0.1;
+  // A polyline segment longer than this many spacings gets new points
+  // (the paper: "for long-length line segment ... add new points").
+  double long_segment_factor = 4.0;
+  // Analytic column of splines: a curvature-vector jump at a knot or join
+  // above this (1/mm) counts as a knot C2 break (num_knot_c2_breaks; the
+  // curvature vector compared from both sides). Not a station feature.
   // 1e-4/mm: the jump from straight to a 10 m radius.
   double knot_curvature_jump_per_mm = 1e-4;
 

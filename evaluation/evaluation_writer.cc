@@ -21,12 +21,25 @@ void WriteMetrics(const PathMetrics& m, JsonWriter* w) {
       .Field("max_jerk_per_mm2", m.max_jerk_per_mm2)
       .Field("max_abs_torsion_per_mm", m.max_abs_torsion_per_mm)
       .Field("num_corners", m.num_corners)
+      .Field("num_hard_breaks", m.num_hard_breaks)
       .Field("num_c2_discontinuities", m.num_c2_discontinuities)
       .Field("num_inflexions_math", m.num_inflexions_math)
       .Field("num_inflexions_engineering", m.num_inflexions_engineering)
       .Field("num_knot_c2_breaks", m.num_knot_c2_breaks)
       .Field("max_knot_curvature_jump_per_mm", m.max_knot_curvature_jump_per_mm)
       .Field("cycle_time_s", m.cycle_time_s);
+}
+
+// The analytic column carries only the differential metrics.
+void WriteAnalyticMetrics(const PathMetrics& m, JsonWriter* w) {
+  w->BeginObject()
+      .Field("max_curvature_per_mm", m.max_curvature_per_mm)
+      .Field("mean_curvature_per_mm", m.mean_curvature_per_mm)
+      .Field("integral_abs_dkds_per_mm", m.integral_abs_dkds_per_mm)
+      .Field("dkds_sign_changes", m.dkds_sign_changes)
+      .Field("max_jerk_per_mm2", m.max_jerk_per_mm2)
+      .Field("max_abs_torsion_per_mm", m.max_abs_torsion_per_mm)
+      .EndObject();
 }
 
 void WriteOptions(const EvaluationOptions& o, JsonWriter* w) {
@@ -41,8 +54,9 @@ void WriteOptions(const EvaluationOptions& o, JsonWriter* w) {
       .Field("inflexion_curvature_per_mm", o.inflexion_curvature_per_mm)
       .Field("corner_angle_rad", o.corner_angle_rad)
       .Field("dkds_sign_epsilon_per_mm2", o.dkds_sign_epsilon_per_mm2)
-      .Field("spline_samples_per_span", o.spline_samples_per_span)
-      .Field("spline_max_spacing_mm", o.spline_max_spacing_mm)
+      .Field("station_spacing_mm", o.station_spacing_mm)
+      .Field("default_spline_spacing_mm", o.default_spline_spacing_mm)
+      .Field("long_segment_factor", o.long_segment_factor)
       .Field("knot_curvature_jump_per_mm", o.knot_curvature_jump_per_mm)
       .EndObject();
 }
@@ -79,7 +93,9 @@ std::string EvaluationSummaryJson(const PathEvaluation& e) {
       .Field("schema", kEvalSummarySchema)
       .Field("schema_version", kEvalSummarySchemaVersion)
       .Field("source", e.source_name)
-      .Field("path_kind", e.kind == PathEvaluation::Kind::kPolyline ? "g01" : "spline");
+      .Field("path_kind", e.kind == PathEvaluation::Kind::kPolyline ? "g01" : "spline")
+      .Field("estimator", "finite differences on stations")
+      .Field("station_spacing_mm", e.station_spacing_mm);
   w.Key("options");
   WriteOptions(e.options, &w);
   w.Key("machine_limits");
@@ -91,10 +107,19 @@ std::string EvaluationSummaryJson(const PathEvaluation& e) {
   w.Key("total").BeginObject();
   WriteMetrics(e.total, &w);
   w.EndObject();
+  const bool spline = e.kind == PathEvaluation::Kind::kSpline;
+  if (spline) {
+    w.Key("analytic_total");
+    WriteAnalyticMetrics(e.analytic_total, &w);
+  }
   w.Key("runs").BeginArray();
   for (const EvaluatedRun& r : e.runs) {
     w.BeginObject().Field("run", r.run_index);
     WriteMetrics(r.metrics, &w);
+    if (spline) {
+      w.Key("analytic");
+      WriteAnalyticMetrics(r.analytic_metrics, &w);
+    }
     w.EndObject();
   }
   w.EndArray().EndObject();
@@ -104,7 +129,9 @@ std::string EvaluationSummaryJson(const PathEvaluation& e) {
 std::string EvaluationPointsCsv(const PathEvaluation& e) {
   std::string out =
       "run,station,source_index,s_mm,path_s_mm,x_mm,y_mm,z_mm,curvature_per_mm,jerk_per_mm2,"
-      "torsion_per_mm,dkds_per_mm2,flags,corner,c2,inflexion_math,inflexion_eng\n";
+      "torsion_per_mm,dkds_per_mm2,flags,corner,c2,inflexion_math,inflexion_eng,hard_break,"
+      "analytic_curvature_per_mm,analytic_jerk_per_mm2,analytic_torsion_per_mm,"
+      "analytic_dkds_per_mm2\n";
   double path_offset = 0.0;
   for (const EvaluatedRun& r : e.runs) {
     const DifferentialSamples& s = r.samples;
@@ -123,7 +150,16 @@ std::string EvaluationPointsCsv(const PathEvaluation& e) {
       out += std::to_string(f) + "," + std::to_string((f & kFeatureCorner) ? 1 : 0) + "," +
              std::to_string((f & kFeatureC2Discontinuity) ? 1 : 0) + "," +
              std::to_string((f & kFeatureInflexionMath) ? 1 : 0) + "," +
-             std::to_string((f & kFeatureInflexionEngineering) ? 1 : 0) + "\n";
+             std::to_string((f & kFeatureInflexionEngineering) ? 1 : 0) + "," +
+             std::to_string((f & kFeatureHardBreak) ? 1 : 0);
+      const DifferentialSamples& a = r.analytic;
+      const bool has = i < a.size();
+      for (double v : {has ? a.curvature_per_mm[i] : kUndefined, has ? a.jerk_per_mm2[i] : kUndefined,
+                       has ? a.torsion_per_mm[i] : kUndefined, has ? a.dkds_per_mm2[i] : kUndefined}) {
+        out += ",";
+        AppendNumber(v, &out);
+      }
+      out += "\n";
     }
     if (s.size() > 0) path_offset += s.s_mm.back() - s.s_mm.front();
   }

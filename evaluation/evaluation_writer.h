@@ -1,7 +1,7 @@
 #pragma once
 // Writes a PathEvaluation as DIR/summary.json and DIR/points.csv (atomic
 // files). The formats are documented in evaluation/README.md; the summary
-// carries "schema": "tpfit.eval.summary" and "schema_version": 1.
+// carries "schema": "tpfit.eval.summary" and "schema_version": 2.
 
 #include <string>
 
@@ -11,7 +11,7 @@
 namespace tpfit {
 
 constexpr const char* kEvalSummarySchema = "tpfit.eval.summary";
-constexpr int kEvalSummarySchemaVersion = 1;
+constexpr int kEvalSummarySchemaVersion = 2;
 
 // The summary document (JSON text).
 std::string EvaluationSummaryJson(const PathEvaluation& evaluation);

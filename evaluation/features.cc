@@ -4,6 +4,11 @@
 #include <cmath>
 
 namespace tpfit {
+namespace {
+
+constexpr double kFlipDotTolerance = 1e-9;
+
+}  // namespace
 
 std::vector<std::size_t> FindCornersByTurningAngle(const std::vector<Eigen::Vector3d>& points_mm,
                                                    double corner_angle_rad) {
@@ -91,7 +96,10 @@ std::vector<Inflexion> FindInflexions(const DifferentialSamples& samples,
     if (!std::isfinite(k) || k <= options.min_curvature_per_mm || samples.binormal[j].isZero()) {
       continue;
     }
-    if (last < samples.size() && samples.binormal[last].dot(samples.binormal[j]) < 0.0) {
+    // Binormals at right angles (B_a . B_b ~ 0, e.g. where a path leaves one
+    // plane for another) are a turn of the osculating plane, not a flip:
+    // the sign of round-off must not decide it (a rigid motion would).
+    if (last < samples.size() && samples.binormal[last].dot(samples.binormal[j]) < -kFlipDotTolerance) {
       Inflexion inf;
       inf.before = last;
       inf.after = j;

@@ -18,6 +18,7 @@ enum FeatureFlag : std::uint8_t {
   kFeatureC2Discontinuity = 2,
   kFeatureInflexionMath = 4,
   kFeatureInflexionEngineering = 8,
+  kFeatureHardBreak = 16,  // a corner passed in by the caller (the pipeline's HBPs)
 };
 
 // Shape corners by turning angle: station i (interior) whose chords

@@ -8,6 +8,7 @@
 
 #include "base/parallel_for.h"
 #include "evaluation/polyline_differentials.h"
+#include "evaluation/station_sampling.h"
 #include "geometry/polyline.h"
 
 namespace tpfit {
@@ -54,28 +55,44 @@ class ProgressCounter {
   std::mutex mutex_;
 };
 
-// Index of the station whose arc length is closest to s_mm.
-std::size_t NearestStation(const std::vector<double>& s, double s_mm) {
-  CHECK(!s.empty());
-  const auto it = std::lower_bound(s.begin(), s.end(), s_mm);
-  std::size_t i = static_cast<std::size_t>(it - s.begin());
-  if (i == s.size()) return s.size() - 1;
-  if (i > 0 && s_mm - s[i - 1] < s[i] - s_mm) --i;
-  return i;
+StationRule RuleOf(const EvaluationOptions& options, double spacing_mm) {
+  StationRule rule;
+  rule.spacing_mm = spacing_mm;
+  rule.long_segment_factor = options.long_segment_factor;
+  rule.merge_distance_mm = options.merge_distance_mm;
+  return rule;
+}
+
+// Stations of `stations` matching `positions` in order (see the header).
+std::vector<std::size_t> MatchPositions(const Polyline& stations,
+                                        const std::vector<Eigen::Vector3d>& positions,
+                                        double within_mm) {
+  std::vector<std::size_t> found;
+  std::size_t from = 0;
+  for (const Eigen::Vector3d& p : positions) {
+    for (std::size_t i = from; i < stations.size(); ++i) {
+      if ((stations[i] - p).norm() <= within_mm) {
+        found.push_back(i);
+        from = i;
+        break;
+      }
+    }
+  }
+  return found;
 }
 
 }  // namespace
 
 void ClassifyRun(const EvaluationOptions& options, const InflexionThresholds& thresholds,
-                 const std::vector<std::size_t>& extra_corners, EvaluatedRun* run) {
+                 const std::vector<std::size_t>& hard_breaks, EvaluatedRun* run) {
   const DifferentialSamples& s = run->samples;
   run->flags.assign(s.size(), 0);
   for (std::size_t i : FindCornersByTurningAngle(s.points_mm, options.corner_angle_rad)) {
     run->flags[i] |= kFeatureCorner;
   }
-  for (std::size_t i : extra_corners) {
+  for (std::size_t i : hard_breaks) {
     CHECK_LT(i, s.size());
-    run->flags[i] |= kFeatureCorner;
+    run->flags[i] |= kFeatureCorner | kFeatureHardBreak;
   }
   for (std::size_t i : FindC2Discontinuities(s.dkds_per_mm2, options)) {
     run->flags[i] |= kFeatureC2Discontinuity;
@@ -100,16 +117,7 @@ void ClassifyRun(const EvaluationOptions& options, const InflexionThresholds& th
       ++run->metrics.num_knot_c2_breaks;
     }
   }
-  if (!run->knot_jumps.empty()) {
-    for (const KnotJump& j : run->knot_jumps) {
-      if (j.curvature_vector_jump_per_mm <= options.knot_curvature_jump_per_mm) continue;
-      run->flags[NearestStation(s.s_mm, j.s_mm)] |= kFeatureC2Discontinuity;
-    }
-    run->metrics.num_c2_discontinuities = 0;
-    for (std::uint8_t f : run->flags) {
-      if (f & kFeatureC2Discontinuity) ++run->metrics.num_c2_discontinuities;
-    }
-  }
+  if (run->analytic.size() > 0) run->analytic_metrics = ComputeDifferentialMetrics(run->analytic, options);
 }
 
 PathEvaluation EvaluateToolPath(const ToolPath& path, const EvaluationOptions& options,
@@ -128,25 +136,43 @@ PathEvaluation EvaluateToolPath(const ToolPath& path, const EvaluationOptions& o
   }
   out.bounding_box_diagonal_mm = Diagonal(box.lo, box.hi);
   out.thresholds = DeriveInflexionThresholds(options, out.bounding_box_diagonal_mm);
+  std::vector<std::vector<std::size_t>> kept(path.runs.size());
+  std::vector<Polyline> reduced(path.runs.size());
+  ParallelFor(path.runs.size(), options.threads, [&](std::size_t r) {
+    kept[r] = ReducePoints(path.runs[r].points_mm, options.merge_distance_mm);
+    reduced[r] = Gather(path.runs[r].points_mm, kept[r]);
+  });
+  out.station_spacing_mm = options.station_spacing_mm;
+  if (out.station_spacing_mm == 0.0) {
+    // Never finer than two merge distances, which would merge stations away.
+    const double median = MedianSegmentLength(reduced);
+    out.station_spacing_mm = median > 0.0 ? std::max(median, 2.0 * options.merge_distance_mm)
+                                          : options.default_spline_spacing_mm;
+  }
+  const StationRule rule = RuleOf(options, out.station_spacing_mm);
   out.runs.resize(path.runs.size());
   ProgressCounter counter(progress, path.runs.size());
   ParallelFor(path.runs.size(), options.threads, [&](std::size_t r) {
     const G1Run& run = path.runs[r];
     EvaluatedRun& ev = out.runs[r];
     ev.run_index = r;
-    const std::vector<std::size_t> kept = ReducePoints(run.points_mm, options.merge_distance_mm);
-    ev.samples = ComputePolylineDifferentials(Gather(run.points_mm, kept), options.min_curvature_per_mm);
-    for (std::size_t i = 0; i < kept.size(); ++i) ev.samples.source_index[i] = kept[i];
-    // Extra corners: each original index goes to the last kept point at or before it.
-    std::vector<std::size_t> extra;
+    const Stations st = PolylineStations(reduced[r], rule);
+    ev.samples = ComputePolylineDifferentials(st.points_mm, options.min_curvature_per_mm);
+    for (std::size_t i = 0; i < st.points_mm.size(); ++i) {
+      ev.samples.source_index[i] = kept[r][st.source_index[i]];
+    }
+    // Hard breaks: each original index goes to the last kept point at or
+    // before it, then to that point's station.
+    std::vector<std::size_t> hard_breaks;
     if (corner_points != nullptr && r < corner_points->size()) {
       for (std::size_t c : (*corner_points)[r]) {
-        const auto it = std::upper_bound(kept.begin(), kept.end(), c);
-        if (it != kept.begin()) extra.push_back(static_cast<std::size_t>(it - kept.begin()) - 1);
+        const auto it = std::upper_bound(kept[r].begin(), kept[r].end(), c);
+        if (it == kept[r].begin()) continue;
+        hard_breaks.push_back(st.vertex_station[static_cast<std::size_t>(it - kept[r].begin()) - 1]);
       }
     }
     ev.metrics.cycle_time_s = EstimatePolylineCycleTime(run.points_mm, run.feed_mm_per_min, limits);
-    ClassifyRun(options, out.thresholds, extra, &ev);
+    ClassifyRun(options, out.thresholds, hard_breaks, &ev);
     counter.OneDone();
   });
   std::vector<PathMetrics> metrics;
@@ -158,14 +184,18 @@ PathEvaluation EvaluateToolPath(const ToolPath& path, const EvaluationOptions& o
 PathEvaluation EvaluateSplinePath(const std::vector<SplinePiece>& pieces,
                                   const EvaluationOptions& options, const MachineLimits& limits,
                                   const std::string& source_name,
-                                  const EvaluationProgress& progress) {
+                                  const EvaluationProgress& progress,
+                                  const std::vector<std::vector<Eigen::Vector3d>>* corner_positions) {
   CheckValid(options, limits);
   PathEvaluation out;
   out.kind = PathEvaluation::Kind::kSpline;
   out.source_name = source_name;
   out.options = options;
   out.limits = limits;
-  Box box;  // of the samples, filled below
+  out.station_spacing_mm = options.station_spacing_mm > 0.0 ? options.station_spacing_mm
+                                                             : options.default_spline_spacing_mm;
+  const StationRule rule = RuleOf(options, out.station_spacing_mm);
+  Box box;  // of the stations, filled below
   for (const SplinePiece& piece : pieces) {
     std::string why;
     CHECK(piece.curve.IsValid(&why)) << why;
@@ -178,6 +208,7 @@ PathEvaluation EvaluateSplinePath(const std::vector<SplinePiece>& pieces,
   }
   out.runs.resize(groups.size());
   std::vector<Box> boxes(groups.size());
+  std::vector<std::vector<std::size_t>> hard_breaks(groups.size());
   ParallelFor(groups.size(), options.threads, [&](std::size_t g) {
     const auto [begin, end] = groups[g];
     EvaluatedRun& ev = out.runs[g];
@@ -188,9 +219,16 @@ PathEvaluation EvaluateSplinePath(const std::vector<SplinePiece>& pieces,
       curves.push_back(pieces[i].curve);
       feeds.push_back(pieces[i].feed_mm_per_min);
     }
-    ev.samples = ComputeSplineDifferentials(curves, options);
-    for (std::size_t& c : ev.samples.source_index) c += begin;
-    for (const Eigen::Vector3d& p : ev.samples.points_mm) boxes[g].Add(p);
+    const Stations st = CurveStations(curves, rule);
+    ev.samples = ComputePolylineDifferentials(st.points_mm, options.min_curvature_per_mm);
+    ev.analytic = ComputeSplineDifferentials(curves, st, options);
+    for (std::size_t i = 0; i < st.points_mm.size(); ++i) {
+      ev.samples.source_index[i] = ev.analytic.source_index[i] = begin + st.source_index[i];
+    }
+    for (const Eigen::Vector3d& p : st.points_mm) boxes[g].Add(p);
+    if (corner_positions != nullptr && g < corner_positions->size()) {
+      hard_breaks[g] = MatchPositions(st.points_mm, (*corner_positions)[g], options.merge_distance_mm);
+    }
     ev.knot_jumps = MeasureKnotJumps(curves);
     for (KnotJump& j : ev.knot_jumps) j.curve += begin;
     ev.metrics.cycle_time_s = EstimateSplineCycleTime(curves, feeds, limits);
@@ -200,12 +238,16 @@ PathEvaluation EvaluateSplinePath(const std::vector<SplinePiece>& pieces,
   out.thresholds = DeriveInflexionThresholds(options, out.bounding_box_diagonal_mm);
   ProgressCounter counter(progress, out.runs.size());
   ParallelFor(out.runs.size(), options.threads, [&](std::size_t r) {
-    ClassifyRun(options, out.thresholds, {}, &out.runs[r]);
+    ClassifyRun(options, out.thresholds, hard_breaks[r], &out.runs[r]);
     counter.OneDone();
   });
-  std::vector<PathMetrics> metrics;
-  for (const EvaluatedRun& ev : out.runs) metrics.push_back(ev.metrics);
+  std::vector<PathMetrics> metrics, analytic;
+  for (const EvaluatedRun& ev : out.runs) {
+    metrics.push_back(ev.metrics);
+    analytic.push_back(ev.analytic_metrics);
+  }
   out.total = CombineMetrics(metrics);
+  out.analytic_total = CombineMetrics(analytic);
   return out;
 }
 

@@ -56,6 +56,7 @@ PathMetrics ComputeDifferentialMetrics(const DifferentialSamples& samples,
 void CountFeatures(const std::vector<std::uint8_t>& flags, PathMetrics* metrics) {
   for (std::uint8_t f : flags) {
     if (f & kFeatureCorner) ++metrics->num_corners;
+    if (f & kFeatureHardBreak) ++metrics->num_hard_breaks;
     if (f & kFeatureC2Discontinuity) ++metrics->num_c2_discontinuities;
     if (f & kFeatureInflexionMath) ++metrics->num_inflexions_math;
     if (f & kFeatureInflexionEngineering) ++metrics->num_inflexions_engineering;
@@ -76,6 +77,7 @@ PathMetrics CombineMetrics(const std::vector<PathMetrics>& runs) {
     t.max_jerk_per_mm2 = std::max(t.max_jerk_per_mm2, r.max_jerk_per_mm2);
     t.max_abs_torsion_per_mm = std::max(t.max_abs_torsion_per_mm, r.max_abs_torsion_per_mm);
     t.num_corners += r.num_corners;
+    t.num_hard_breaks += r.num_hard_breaks;
     t.num_c2_discontinuities += r.num_c2_discontinuities;
     t.num_inflexions_math += r.num_inflexions_math;
     t.num_inflexions_engineering += r.num_inflexions_engineering;

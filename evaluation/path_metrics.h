@@ -22,7 +22,8 @@ struct PathMetrics {
   std::size_t dkds_sign_changes = 0;
   double max_jerk_per_mm2 = 0.0;
   double max_abs_torsion_per_mm = 0.0;
-  std::size_t num_corners = 0;
+  std::size_t num_corners = 0;  // turning-angle corners and passed-in hard breaks
+  std::size_t num_hard_breaks = 0;  // of those, the stations passed in as hard breaks
   std::size_t num_c2_discontinuities = 0;
   std::size_t num_inflexions_math = 0;
   std::size_t num_inflexions_engineering = 0;

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "evaluation/spline_sampling.h"
 #include "geometry/arc_length.h"
 #include "geometry/bspline_kernel.h"
 #include "geometry/frenet.h"
@@ -45,60 +44,27 @@ StationValues FrenetValues(const Vector3d* d, double min_curvature_per_mm) {
   return out;
 }
 
-Vector3d MeanDirection(const Vector3d& a, const Vector3d& b) {
-  const Vector3d m = a + b;
-  return m.norm() > 1e-12 ? Vector3d(m.normalized()) : Vector3d::Zero();
-}
-
-StationValues Mean(const StationValues& a, const StationValues& b) {
-  StationValues m;
-  m.k = 0.5 * (a.k + b.k);
-  m.dkds = 0.5 * (a.dkds + b.dkds);
-  m.tau = 0.5 * (a.tau + b.tau);  // NaN when either side has no osculating plane
-  m.jerk = 0.5 * (a.jerk + b.jerk);
-  m.t = MeanDirection(a.t, b.t);
-  m.b = (a.b.isZero() || b.b.isZero()) ? Vector3d::Zero() : MeanDirection(a.b, b.b);
-  return m;
-}
-
 }  // namespace
 
 DifferentialSamples ComputeSplineDifferentials(const std::vector<BSplineCurve>& curves,
+                                               const Stations& stations,
                                                const EvaluationOptions& options) {
+  const std::size_t n = stations.points_mm.size();
   DifferentialSamples out;
-  double s_offset = 0.0;
-  for (std::size_t c = 0; c < curves.size(); ++c) {
-    const BSplineCurve& curve = curves[c];
-    const SplineStations st = SampleSplineStations(curve, options.spline_samples_per_span,
-                                                   options.spline_max_spacing_mm);
-    // A join station is kept once: skip this curve's start when a previous
-    // curve already ended there.
-    const std::size_t first = out.size() > 0 ? 1 : 0;
-    for (std::size_t i = first; i < st.u.size(); ++i) {
-      Vector3d d[4];
-      curve.EvaluateDerivatives(st.u[i], 3, d);
-      StationValues v = FrenetValues(d, options.min_curvature_per_mm);
-      // At an interior knot d3 (and for non-C2 curves d2) is one-sided: the
-      // station gets the mean of both sides, so that reversing the curve
-      // gives the same values.
-      const bool interior_knot = i > 0 && i + 1 < st.u.size() && st.span[i + 1] != st.span[i];
-      if (interior_knot) {
-        Vector3d left[4];
-        SpanDerivatives(curve, FindSpan(curve.knots, curve.degree, 0.5 * (st.u[i - 1] + st.u[i])),
-                        st.u[i], 3, left);
-        v = Mean(v, FrenetValues(left, options.min_curvature_per_mm));
-      }
-      out.points_mm.push_back(d[0]);
-      out.source_index.push_back(c);
-      out.s_mm.push_back(s_offset + st.s_mm[i]);
-      out.curvature_per_mm.push_back(v.k);
-      out.dkds_per_mm2.push_back(v.dkds);
-      out.torsion_per_mm.push_back(v.tau);
-      out.jerk_per_mm2.push_back(v.jerk);
-      out.tangent.push_back(v.t);
-      out.binormal.push_back(v.b);
-    }
-    s_offset += st.s_mm.back();
+  out.Resize(n);
+  out.points_mm = stations.points_mm;
+  out.source_index = stations.source_index;
+  out.s_mm = CumulativeChordLength(stations.points_mm);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vector3d d[4];
+    curves[stations.source_index[i]].EvaluateDerivatives(stations.u[i], 3, d);
+    const StationValues v = FrenetValues(d, options.min_curvature_per_mm);
+    out.curvature_per_mm[i] = v.k;
+    out.dkds_per_mm2[i] = v.dkds;
+    out.torsion_per_mm[i] = v.tau;
+    out.jerk_per_mm2[i] = v.jerk;
+    out.tangent[i] = v.t;
+    out.binormal[i] = v.b;
   }
   return out;
 }

@@ -59,6 +59,7 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
   eval_options.tolerance_mm = options.tolerance_mm;
   const MachineLimits limits;
   const PathEvaluation before = EvaluateToolPath(replaced, eval_options, limits);
+  eval_options.station_spacing_mm = before.station_spacing_mm;  // the output seen alike
   const PathEvaluation after = EvaluateSplinePath(pieces, eval_options, limits,
                                                   toolpath.source_name);
   const double eval_s = Seconds(t1);

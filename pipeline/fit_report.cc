@@ -1,5 +1,6 @@
 #include "pipeline/fit_report.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -77,23 +78,50 @@ std::string FitReportJson(const FitReportInput& r) {
   return w.str() + "\n";
 }
 
-std::string FitSummaryMarkdown(const FitReportInput& r, double input_cycle_time_s,
-                               double output_cycle_time_s, double input_max_curvature,
-                               double output_max_curvature) {
+// One row of the both-sides table.
+void Row(std::ostringstream& md, const char* quantity, const std::string& input,
+         const std::string& output) {
+  md << "| " << quantity << " | " << input << " | " << output << " |\n";
+}
+
+std::string FitSummaryMarkdown(const FitReportInput& r, const PathEvaluation& input,
+                               const PathEvaluation& output) {
   const RunFitStats& t = r.fit->totals;
+  const PathMetrics& a = input.total;
+  const PathMetrics& b = output.total;
+  auto n = [](std::size_t v) { return std::to_string(v); };
   std::ostringstream md;
   md << "# tpfit fit: " << r.input_file << "\n\n";
   md << "tolerance " << r.tolerance_mm << " mm, dialect " << r.dialect << ", software "
      << r.software_version << "\n\n";
+  md << "Both sides are evaluated alike: the paper's finite differences on stations at most "
+     << Number(output.station_spacing_mm) << " mm apart (the input's median segment length; "
+     << "polylines keep their vertices), corners = turning angle above "
+     << Number(input.options.corner_angle_rad * 180.0 / M_PI) << " deg or a hard break. "
+     << "Analytic spline values are a separate row.\n\n";
   md << "| quantity | input | output |\n|---|---|---|\n";
-  md << "| G1 points / control points | " << t.input_points << " | " << t.control_points << " |\n";
-  md << "| max deviation (mm) | - | " << Number(r.total_check.max_deviation_mm) << " |\n";
-  md << "| mean deviation (mm) | - | " << Number(r.total_check.mean_deviation_mm) << " |\n";
-  md << "| tolerance violations | - | " << r.total_check.violations << " |\n";
-  md << "| max curvature (1/mm) | " << Number(input_max_curvature) << " | "
-     << Number(output_max_curvature) << " |\n";
-  md << "| cycle-time estimate (s) | " << Number(input_cycle_time_s) << " | "
-     << Number(output_cycle_time_s) << " |\n";
+  Row(md, "G1 points / control points", n(t.input_points), n(t.control_points));
+  Row(md, "max deviation (mm)", "-", Number(r.total_check.max_deviation_mm));
+  Row(md, "mean deviation (mm)", "-", Number(r.total_check.mean_deviation_mm));
+  Row(md, "tolerance violations", "-", n(r.total_check.violations));
+  Row(md, "stations evaluated", n(a.num_points), n(b.num_points));
+  Row(md, "shape corners (of which hard breaks)", n(a.num_corners) + " (" + n(a.num_hard_breaks) + ")",
+      n(b.num_corners) + " (" + n(b.num_hard_breaks) + ")");
+  Row(md, "C2 discontinuities", n(a.num_c2_discontinuities), n(b.num_c2_discontinuities));
+  Row(md, "mathematical inflexions", n(a.num_inflexions_math), n(b.num_inflexions_math));
+  Row(md, "engineering inflexions", n(a.num_inflexions_engineering), n(b.num_inflexions_engineering));
+  Row(md, "max curvature (1/mm)", Number(a.max_curvature_per_mm), Number(b.max_curvature_per_mm));
+  Row(md, "mean curvature (1/mm)", Number(a.mean_curvature_per_mm), Number(b.mean_curvature_per_mm));
+  Row(md, "integral of abs(dk/ds) ds (1/mm)", Number(a.integral_abs_dkds_per_mm),
+      Number(b.integral_abs_dkds_per_mm));
+  Row(md, "dk/ds sign changes", n(a.dkds_sign_changes), n(b.dkds_sign_changes));
+  Row(md, "max geometric jerk (1/mm^2)", Number(a.max_jerk_per_mm2), Number(b.max_jerk_per_mm2));
+  Row(md, "max abs torsion (1/mm)", Number(a.max_abs_torsion_per_mm), Number(b.max_abs_torsion_per_mm));
+  Row(md, "cycle-time estimate (s)", Number(a.cycle_time_s), Number(b.cycle_time_s));
+  const PathMetrics& c = output.analytic_total;
+  Row(md, "analytic: max curvature / integral abs(dk/ds) (splines)", "-",
+      Number(c.max_curvature_per_mm) + " / " + Number(c.integral_abs_dkds_per_mm));
+  Row(md, "analytic: knot and join C2 breaks (splines)", "-", n(b.num_knot_c2_breaks));
   md << "| hard breaks / subsections / blends | - | " << t.hbps << " / " << t.subsections << " / "
      << t.blends << " |\n";
   md << "| fallbacks: direct / polyline / blend failures | - | " << t.direct_fallbacks << " / "

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "evaluation/path_evaluation.h"
 #include "evaluation/tolerance_check.h"
 #include "pipeline/fit_pipeline_options.h"
 #include "pipeline/fit_toolpath.h"
@@ -38,9 +39,10 @@ struct FitReportInput {
 
 std::string FitReportJson(const FitReportInput& report);
 
-// "| quantity | input | output |" rows for README and results folders.
-std::string FitSummaryMarkdown(const FitReportInput& report, double input_cycle_time_s,
-                               double output_cycle_time_s, double input_max_curvature,
-                               double output_max_curvature);
+// "| quantity | input | output |" rows for README and results folders:
+// every headline of the evaluation for both sides (same stations, same
+// estimators), then the fit's own counts.
+std::string FitSummaryMarkdown(const FitReportInput& report, const PathEvaluation& input,
+                               const PathEvaluation& output);
 
 }  // namespace tpfit

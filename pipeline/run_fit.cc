@@ -163,6 +163,7 @@ RunFitResult AssembleRun(const G1Run& run, const RunPlan& plan, std::vector<Span
   result.stats.input_points = run.points_mm.size();
   result.stats.reduced_points = plan.pre.reduced_points.size();
   result.stats.hbps = plan.pre.hbp.hbp_positions.size();
+  result.hbp_indices = plan.pre.hbp.hbp_indices;
   result.stats.subsections = plan.pre.subsections.size();
   result.stats.preprocess_s = plan.pre.stats.hbp_time_s + plan.pre.stats.subsection_time_s +
                               plan.pre.stats.smoothing_time_s;

@@ -51,6 +51,9 @@ struct RunFitStats {
 
 struct RunFitResult {
   std::vector<FittedPiece> pieces;  // in path order, contiguous
+  // The hard breaks (indices into the run's points; kept exactly by the
+  // pieces): the shape corners of the evaluation.
+  std::vector<std::size_t> hbp_indices;
   RunFitStats stats;
   std::vector<std::string> notes;   // fallbacks and failures, for the report
 };

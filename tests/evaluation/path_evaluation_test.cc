@@ -79,6 +79,11 @@ TEST(PathEvaluation, ReversalLeavesMetricsUnchanged) {
   // Torsion keeps its sign under reversal, dk/ds flips it.
   const std::size_t n = a.runs[0].samples.size();
   for (std::size_t i = 5; i + 5 < n; i += 50) {
+    // Stations inserted on the straight join of the two parts have no torsion.
+    if (std::isnan(a.runs[0].samples.torsion_per_mm[i])) {
+      EXPECT_TRUE(std::isnan(b.runs[0].samples.torsion_per_mm[n - 1 - i]));
+      continue;
+    }
     EXPECT_NEAR(a.runs[0].samples.torsion_per_mm[i], b.runs[0].samples.torsion_per_mm[n - 1 - i], 1e-8);
     EXPECT_NEAR(a.runs[0].samples.dkds_per_mm2[i], -b.runs[0].samples.dkds_per_mm2[n - 1 - i], 1e-8);
   }
@@ -130,7 +135,7 @@ TEST(EvaluationWriter, SummaryCarriesSchemaAndCsvOneRowPerStation) {
   const PathEvaluation e = EvaluateToolPath(PathOf({TestPolyline()}), EvaluationOptions(), MachineLimits());
   const std::string json = EvaluationSummaryJson(e);
   EXPECT_NE(json.find("\"schema\":\"tpfit.eval.summary\""), std::string::npos) << json.substr(0, 200);
-  EXPECT_NE(json.find("\"schema_version\":1"), std::string::npos);
+  EXPECT_NE(json.find("\"schema_version\":2"), std::string::npos);
   EXPECT_NE(json.find("\"cycle_time_s\""), std::string::npos);
   EXPECT_NE(json.find("\"path_kind\":\"g01\""), std::string::npos);
   const std::string csv = EvaluationPointsCsv(e);
@@ -138,7 +143,7 @@ TEST(EvaluationWriter, SummaryCarriesSchemaAndCsvOneRowPerStation) {
   for (char ch : csv) lines += ch == '\n';
   for (char ch : csv.substr(0, csv.find('\n'))) commas_first += ch == ',';
   EXPECT_EQ(lines, e.runs[0].samples.size() + 1);
-  EXPECT_EQ(commas_first, 16u);
+  EXPECT_EQ(commas_first, 21u);
 }
 
 }  // namespace

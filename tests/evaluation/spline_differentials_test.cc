@@ -39,11 +39,22 @@ TEST(SplineSampling, EverySpanGetsEnoughSamplesAndArcLengthIsExact) {
   EXPECT_GE(st.u.size(), 8 * st.span_length_mm.size() + 1);
 }
 
+// Stations of `curves` at spacing h (station_sampling.h).
+Stations StationsAt(const std::vector<BSplineCurve>& curves, double h) {
+  StationRule rule;
+  rule.spacing_mm = h;
+  return CurveStations(curves, rule);
+}
+
 TEST(SplineDifferentials, BezierCircleHasCurvatureOneOverRadius) {
   constexpr double kRadius = 12.0;
-  const DifferentialSamples d = ComputeSplineDifferentials({BezierCircle(kRadius, 64)}, EvaluationOptions());
-  ASSERT_GT(d.size(), 64u * 16u);
-  EXPECT_NEAR(d.s_mm.back(), 2 * M_PI * kRadius, 1e-6);
+  constexpr double kSpacing = 0.1;
+  const std::vector<BSplineCurve> circle = {BezierCircle(kRadius, 64)};
+  const DifferentialSamples d =
+      ComputeSplineDifferentials(circle, StationsAt(circle, kSpacing), EvaluationOptions());
+  ASSERT_GE(d.size(), static_cast<std::size_t>(2 * M_PI * kRadius / kSpacing));
+  // s is the chord length of the stations: short of the arc by h^2/(24 R^2).
+  EXPECT_NEAR(d.s_mm.back(), 2 * M_PI * kRadius, 2 * M_PI * kRadius * kSpacing * kSpacing / (12 * kRadius * kRadius));
   for (std::size_t i = 0; i < d.size(); ++i) {
     EXPECT_NEAR(d.curvature_per_mm[i] * kRadius, 1.0, kBezierCircleCurvatureTol);
     EXPECT_NEAR(d.torsion_per_mm[i], 0.0, 1e-12);
@@ -53,8 +64,8 @@ TEST(SplineDifferentials, BezierCircleHasCurvatureOneOverRadius) {
 
 TEST(SplineDifferentials, MatchFiniteDifferencesOfTheCurvesOwnEvaluation) {
   const BSplineCurve c = HelixControlPolygon();
-  const DifferentialSamples d = ComputeSplineDifferentials({c}, EvaluationOptions());
-  const SplineStations st = SampleSplineStations(c, 16, 0.1);
+  const Stations st = StationsAt({c}, 0.1);
+  const DifferentialSamples d = ComputeSplineDifferentials({c}, st, EvaluationOptions());
   ASSERT_EQ(st.u.size(), d.size());
   constexpr double h = 1e-3;  // parameter step of the central differences
   for (std::size_t i = 5; i + 5 < st.u.size(); i += 37) {
@@ -78,8 +89,7 @@ TEST(SplineDifferentials, AgreeWithFiniteDifferencesOfADenseSampling) {
   // they must agree where both are accurate.
   const BSplineCurve c = WavyTestCurve();
   EvaluationOptions o;
-  o.spline_max_spacing_mm = 0.01;
-  const DifferentialSamples spline = ComputeSplineDifferentials({c}, o);
+  const DifferentialSamples spline = ComputeSplineDifferentials({c}, StationsAt({c}, 0.01), o);
   const DifferentialSamples poly = ComputePolylineDifferentials(spline.points_mm, o.min_curvature_per_mm);
   for (std::size_t i = 10; i + 10 < spline.size(); i += 25) {
     EXPECT_NEAR(poly.curvature_per_mm[i], spline.curvature_per_mm[i],
@@ -108,7 +118,9 @@ TEST(KnotJumps, C2SplineHasNoneAndALineArcJoinJumpsByOneOverRadius) {
     EXPECT_LT(jumps[i].curvature_vector_jump_per_mm, EvaluationOptions().knot_curvature_jump_per_mm);
   }
 
-  // Evaluating the same path flags exactly one C2 discontinuity, there.
+  // Evaluating the same path: the analytic column counts one knot C2 break,
+  // and the paper's rule on the stations finds the one C2 discontinuity
+  // within a station spacing of the join.
   const PathEvaluation e = EvaluateSplinePath({{line, 600.0, 0}, {arc, 600.0, 0}}, EvaluationOptions(),
                                               MachineLimits());
   ASSERT_EQ(e.runs.size(), 1u);
@@ -116,7 +128,7 @@ TEST(KnotJumps, C2SplineHasNoneAndALineArcJoinJumpsByOneOverRadius) {
   EXPECT_EQ(e.total.num_knot_c2_breaks, 1u);
   for (std::size_t i = 0; i < e.runs[0].flags.size(); ++i) {
     if (e.runs[0].flags[i] & kFeatureC2Discontinuity) {
-      EXPECT_NEAR(e.runs[0].samples.s_mm[i], 6.0, 1e-9);
+      EXPECT_NEAR(e.runs[0].samples.s_mm[i], 6.0, e.station_spacing_mm + 1e-9);
     }
   }
 }

@@ -1,0 +1,142 @@
+#include "evaluation/station_sampling.h"
+
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "evaluation/spline_sampling.h"
+
+namespace tpfit {
+namespace {
+
+constexpr double kNoParameter = std::numeric_limits<double>::quiet_NaN();
+// The arc-length table of a curve is 8 times finer than the stations, so
+// that linear interpolation of u in it places stations within a small
+// fraction of h of their equal-arc-length targets.
+constexpr double kTableRefinement = 8.0;
+
+void CheckRule(const StationRule& rule) {
+  CHECK_GT(rule.spacing_mm, 0.0);
+  CHECK_GT(rule.long_segment_factor, 1.0);
+  CHECK_GT(rule.merge_distance_mm, 0.0);
+}
+
+void Add(const Eigen::Vector3d& p, std::size_t source, double u, Stations* out) {
+  out->points_mm.push_back(p);
+  out->source_index.push_back(source);
+  out->u.push_back(u);
+}
+
+// Vertices a..b of `vertices` (u[j] their parameters, or NaN), with new points
+// on the long segments; vertex j's station index goes to vertex_station[j].
+void AddPolyline(const Polyline& vertices, const std::vector<double>& u, std::size_t source_of_curve,
+                 bool sources_are_vertices, bool skip_first, const StationRule& rule,
+                 Stations* out, std::vector<std::size_t>* vertex_station) {
+  for (std::size_t j = 0; j < vertices.size(); ++j) {
+    const std::size_t source = sources_are_vertices ? j : source_of_curve;
+    if (j > 0) {
+      const double length = (vertices[j] - vertices[j - 1]).norm();
+      if (length > rule.long_segment_factor * rule.spacing_mm) {
+        const int steps = static_cast<int>(std::ceil(length / rule.spacing_mm));
+        for (int k = 1; k < steps; ++k) {
+          const double t = static_cast<double>(k) / steps;
+          Add(vertices[j - 1] + t * (vertices[j] - vertices[j - 1]),
+              sources_are_vertices ? j - 1 : source, u[j - 1] + t * (u[j] - u[j - 1]), out);
+        }
+      }
+    }
+    if (vertex_station != nullptr) vertex_station->push_back(out->points_mm.size());
+    if (j == 0 && skip_first) {
+      if (vertex_station != nullptr) vertex_station->back() -= 1;
+      continue;
+    }
+    Add(vertices[j], source, u[j], out);
+  }
+}
+
+// Equal arc-length steps of at most h along a curve of degree >= 2.
+void AddCurve(const BSplineCurve& curve, std::size_t source, bool skip_first,
+              const StationRule& rule, Stations* out) {
+  const SplineStations table = SampleSplineStations(curve, /*samples_per_span=*/1,
+                                                    rule.spacing_mm / kTableRefinement);
+  const double length = table.s_mm.back();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / rule.spacing_mm)));
+  for (int k = skip_first ? 1 : 0; k <= steps; ++k) {
+    double u = curve.EndParameter();
+    if (k < steps) {
+      const double s = length * k / steps;
+      const std::size_t i = static_cast<std::size_t>(
+          std::lower_bound(table.s_mm.begin(), table.s_mm.end(), s) - table.s_mm.begin());
+      if (i == 0) {
+        u = table.u.front();
+      } else {
+        const double ds = table.s_mm[i] - table.s_mm[i - 1];
+        const double t = ds > 0.0 ? (s - table.s_mm[i - 1]) / ds : 0.0;
+        u = table.u[i - 1] + t * (table.u[i] - table.u[i - 1]);
+      }
+    }
+    Add(curve.Evaluate(u), source, u, out);
+  }
+}
+
+// Merges stations closer than the merge distance; remaps vertex_station.
+Stations Merge(const Stations& raw, const StationRule& rule) {
+  const std::vector<std::size_t> kept = ReducePoints(raw.points_mm, rule.merge_distance_mm);
+  Stations out;
+  std::vector<std::size_t> new_index(raw.points_mm.size(), 0);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < raw.points_mm.size(); ++i) {
+    // A dropped station maps to the last kept one at or before it.
+    while (k + 1 < kept.size() && kept[k + 1] <= i) ++k;
+    new_index[i] = k;
+  }
+  for (std::size_t i : kept) Add(raw.points_mm[i], raw.source_index[i], raw.u[i], &out);
+  for (std::size_t v : raw.vertex_station) out.vertex_station.push_back(new_index[v]);
+  return out;
+}
+
+}  // namespace
+
+Stations PolylineStations(const Polyline& points, const StationRule& rule) {
+  CheckRule(rule);
+  Stations raw;
+  const std::vector<double> no_u(points.size(), kNoParameter);
+  AddPolyline(points, no_u, 0, /*sources_are_vertices=*/true, /*skip_first=*/false, rule, &raw,
+              &raw.vertex_station);
+  return Merge(raw, rule);
+}
+
+Stations CurveStations(const std::vector<BSplineCurve>& curves, const StationRule& rule) {
+  CheckRule(rule);
+  Stations raw;
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    const BSplineCurve& curve = curves[c];
+    const bool skip_first = !raw.points_mm.empty();
+    if (curve.degree == 1) {
+      // A clamped degree-1 curve is the polyline of its control points;
+      // control point j sits at knot j + 1.
+      std::vector<double> u(curve.control_points.size());
+      for (std::size_t j = 0; j < u.size(); ++j) u[j] = curve.knots[j + 1];
+      AddPolyline(curve.control_points, u, c, /*sources_are_vertices=*/false, skip_first, rule,
+                  &raw, nullptr);
+    } else {
+      AddCurve(curve, c, skip_first, rule, &raw);
+    }
+  }
+  return Merge(raw, rule);
+}
+
+double MedianSegmentLength(const std::vector<Polyline>& reduced_runs) {
+  std::vector<double> lengths;
+  for (const Polyline& run : reduced_runs) {
+    for (std::size_t i = 1; i < run.size(); ++i) lengths.push_back((run[i] - run[i - 1]).norm());
+  }
+  if (lengths.empty()) return 0.0;
+  const auto mid = lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2);
+  std::nth_element(lengths.begin(), mid, lengths.end());
+  return *mid;
+}
+
+}  // namespace tpfit

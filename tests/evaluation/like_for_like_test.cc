@@ -1,0 +1,208 @@
+// The two sides of a before/after comparison are judged by one estimator:
+// the same curve given as G01 points, as a spline, as a degree-1 fallback or
+// as printed chords must give the same numbers.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "evaluation/path_evaluation.h"
+#include "evaluation/station_sampling.h"
+#include "geometry/test_bspline_curves.h"
+#include "geometry/test_curves.h"
+
+namespace tpfit {
+namespace {
+
+constexpr double kRadius = 5.0;
+constexpr double kG01SpacingMm = 0.2;
+// The printed g1 dialect: chords within 20 % of a 0.01 mm tolerance, printed
+// with 4 decimals.
+constexpr double kChordSagittaMm = 0.002;
+constexpr double kPrintedStepMm = 1e-4;
+// Bounds on the station curvature of each form of the circle, relative to
+// 1/R: G01 points and spline stations lie on the circle (round-off only);
+// printed chords carry the 5e-5 mm rounding, which moves a three-point
+// curvature by about 4 * 5e-5 / chord^2 = 2.5 % at most, 1 % on the mean.
+constexpr double kExactRelTol = 1e-6;
+constexpr double kSplineRelTol = 1e-4;
+constexpr double kPrintedMaxRelTol = 0.05;
+constexpr double kPrintedMeanRelTol = 0.01;
+
+ToolPath PathOf(const Polyline& points) {
+  ToolPath path;
+  G1Run run;
+  run.points_mm = points;
+  run.feed_mm_per_min.assign(points.size() - 1, 1200.0);
+  path.runs.push_back(run);
+  return path;
+}
+
+EvaluationOptions WithSpacing(double h) {
+  EvaluationOptions o;
+  o.station_spacing_mm = h;
+  return o;
+}
+
+double Round(double v) { return std::round(v / kPrintedStepMm) * kPrintedStepMm; }
+
+// Chords of the circle within kChordSagittaMm, printed, about a generic centre.
+Polyline PrintedChords(const Eigen::Vector3d& centre) {
+  const double step = 2.0 * std::acos(1.0 - kChordSagittaMm / kRadius);
+  const int n = static_cast<int>(std::ceil(2 * M_PI / step));
+  Polyline p;
+  for (int i = 0; i <= n; ++i) {
+    const double t = 2 * M_PI * i / n;
+    p.emplace_back(Round(centre.x() + kRadius * std::cos(t)), Round(centre.y() + kRadius * std::sin(t)),
+                   Round(centre.z()));
+  }
+  return p;
+}
+
+// Largest |k R - 1| over the defined stations, and |mean k R - 1|.
+void CurvatureErrors(const PathEvaluation& e, double* max_rel, double* mean_rel) {
+  *max_rel = 0.0;
+  for (double k : e.runs[0].samples.curvature_per_mm) {
+    if (std::isfinite(k)) *max_rel = std::max(*max_rel, std::abs(k * kRadius - 1.0));
+  }
+  *mean_rel = std::abs(e.total.mean_curvature_per_mm * kRadius - 1.0);
+}
+
+TEST(LikeForLike, CircleAsG01SplineAndPrintedChordsHasOneCurvature) {
+  const int points = PointCountForSpacing(kRadius * 2 * M_PI, kG01SpacingMm);
+  const Polyline circle = CircleArc(kRadius, 2 * M_PI, points).points;
+  const PathEvaluation g01 = EvaluateToolPath(PathOf(circle), EvaluationOptions(), MachineLimits());
+  // The output side is seen at the input's spacing (its chord), as tpfit fit does.
+  const double h = g01.station_spacing_mm;
+  EXPECT_NEAR(h, (circle[1] - circle[0]).norm(), 1e-12);
+  const PathEvaluation spline =
+      EvaluateSplinePath({{BezierCircle(kRadius, 64), 1200.0, 0}}, WithSpacing(h), MachineLimits());
+  const Eigen::Vector3d centre(37.12345, -12.5, 3.0);
+  const PathEvaluation chords =
+      EvaluateToolPath(PathOf(PrintedChords(centre)), WithSpacing(h), MachineLimits());
+  double max_rel = 0.0, mean_rel = 0.0;
+  CurvatureErrors(g01, &max_rel, &mean_rel);
+  EXPECT_LT(max_rel, kExactRelTol);
+  // Stations are equally spaced in arc length only up to the arc-length
+  // table (1/8 of h), which the three-point estimate sees in second order.
+  CurvatureErrors(spline, &max_rel, &mean_rel);
+  EXPECT_LT(max_rel, kSplineRelTol);
+  EXPECT_LT(mean_rel, kSplineRelTol);
+  CurvatureErrors(chords, &max_rel, &mean_rel);
+  EXPECT_LT(max_rel, kPrintedMaxRelTol);
+  EXPECT_LT(mean_rel, kPrintedMeanRelTol);
+  // The analytic column of the spline is the labelled second opinion.
+  EXPECT_NEAR(spline.analytic_total.max_curvature_per_mm * kRadius, 1.0, kExactRelTol);
+  // None of the three is a corner or an inflexion. The exact two have no C2
+  // break either; the printed chords' rounding noise is a curvature ripple
+  // of about 2 %, whose local peaks the purely relative C2 rule may flag.
+  for (const PathEvaluation* e : {&g01, &spline, &chords}) {
+    EXPECT_EQ(e->total.num_corners, 0u);
+    EXPECT_EQ(e->total.num_inflexions_math, 0u);
+  }
+  EXPECT_EQ(g01.total.num_c2_discontinuities, 0u);
+  EXPECT_EQ(spline.total.num_c2_discontinuities, 0u);
+}
+
+// Two legs meeting at (10, 0, 0) with a 60 degree turn, points every 0.5 mm.
+Polyline Bend() {
+  Polyline p = StraightLine({0, 0, 0}, {10, 0, 0}, 21).points;
+  const Eigen::Vector3d dir(std::cos(M_PI / 3), std::sin(M_PI / 3), 0);
+  for (int i = 1; i <= 20; ++i) p.push_back(p[20] + 0.5 * i * dir);
+  return p;
+}
+
+BSplineCurve Degree1(const Polyline& points) { return BSplineFromControlPoints(points, 1); }
+
+TEST(LikeForLike, PolylineCornerIsACornerFromTheInputAndFromAFallback) {
+  const Polyline bend = Bend();
+  const PathEvaluation input = EvaluateToolPath(PathOf(bend), EvaluationOptions(), MachineLimits());
+  const PathEvaluation fallback =
+      EvaluateSplinePath({{Degree1(bend), 1200.0, 0}}, WithSpacing(input.station_spacing_mm), MachineLimits());
+  EXPECT_EQ(input.total.num_corners, 1u);
+  EXPECT_EQ(fallback.total.num_corners, 1u);
+  // Same stations, same estimator: the kink scores the same curvature on
+  // both sides (the analytic value of a degree-1 piece is 0 there).
+  EXPECT_GT(input.total.max_curvature_per_mm, 1.0);
+  EXPECT_NEAR(fallback.total.max_curvature_per_mm, input.total.max_curvature_per_mm, 1e-9);
+  EXPECT_NEAR(fallback.total.integral_abs_dkds_per_mm, input.total.integral_abs_dkds_per_mm, 1e-9);
+  EXPECT_EQ(fallback.analytic_total.max_curvature_per_mm, 0.0);
+  EXPECT_EQ(fallback.total.num_points, input.total.num_points);
+
+  // A cubic leg joined to a degree-1 leg: the joint is a station like any
+  // other and the corner is found there.
+  const BSplineCurve cubic_leg = BSplineFromControlPoints({{0, 0, 0}, {3, 0, 0}, {7, 0, 0}, {10, 0, 0}});
+  const Polyline second(bend.begin() + 20, bend.end());
+  const PathEvaluation joint = EvaluateSplinePath(
+      {{cubic_leg, 1200.0, 0}, {Degree1(second), 1200.0, 0}}, WithSpacing(0.5), MachineLimits());
+  ASSERT_EQ(joint.total.num_corners, 1u);
+  for (std::size_t i = 0; i < joint.runs[0].flags.size(); ++i) {
+    if (joint.runs[0].flags[i] & kFeatureCorner) {
+      EXPECT_NEAR((joint.runs[0].samples.points_mm[i] - bend[20]).norm(), 0.0, 1e-12);
+    }
+  }
+}
+
+TEST(LikeForLike, HardBreaksArePassedThroughAsCornersOnBothSides) {
+  // A smooth arc with one hard break in the middle (say a feed change): no
+  // turning-angle corner, so only the passed-in break is a corner.
+  const Polyline arc = CircleArc(kRadius, 2.0, 51).points;
+  const std::vector<std::vector<std::size_t>> by_index = {{25}};
+  const PathEvaluation input = EvaluateToolPath(PathOf(arc), EvaluationOptions(), MachineLimits(), &by_index);
+  const std::vector<std::vector<Eigen::Vector3d>> by_position = {{arc[25]}};
+  // The output keeps the break exactly, as the end of one piece.
+  const Polyline first(arc.begin(), arc.begin() + 26), second(arc.begin() + 25, arc.end());
+  const PathEvaluation output = EvaluateSplinePath({{Degree1(first), 1200.0, 0}, {Degree1(second), 1200.0, 0}},
+                                                   WithSpacing(input.station_spacing_mm), MachineLimits(),
+                                                   "", nullptr, &by_position);
+  for (const PathEvaluation* e : {&input, &output}) {
+    EXPECT_EQ(e->total.num_hard_breaks, 1u);
+    EXPECT_EQ(e->total.num_corners, 1u);
+  }
+  for (std::size_t i = 0; i < output.runs[0].flags.size(); ++i) {
+    if (output.runs[0].flags[i] & kFeatureHardBreak) {
+      EXPECT_LT((output.runs[0].samples.points_mm[i] - arc[25]).norm(), EvaluationOptions().merge_distance_mm);
+    }
+  }
+}
+
+TEST(StationSampling, LongSegmentsGetNewPointsAndVerticesStay) {
+  StationRule rule;
+  rule.spacing_mm = 0.2;
+  const Polyline p = {{0, 0, 0}, {20, 0, 0}, {20.2, 0.05, 0}, {20.4, 0.2, 0}};
+  const Stations st = PolylineStations(p, rule);
+  // 20 mm > 4 h: split into 100 steps of h; the short segments stay whole.
+  ASSERT_EQ(st.points_mm.size(), 100u + 3u);
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    EXPECT_EQ(st.points_mm[st.vertex_station[j]], p[j]) << j;
+  }
+  EXPECT_EQ(st.vertex_station[1], 100u);
+  for (std::size_t i = 1; i <= 100; ++i) {
+    EXPECT_NEAR((st.points_mm[i] - st.points_mm[i - 1]).norm(), rule.spacing_mm, 1e-12);
+  }
+  EXPECT_EQ(st.source_index[50], 0u);  // an inserted point names the vertex before it
+}
+
+TEST(StationSampling, CurveStationsAreEquallySpacedAndJoinsAppearOnce) {
+  StationRule rule;
+  rule.spacing_mm = 0.3;
+  const BSplineCurve a = WavyTestCurve();
+  const BSplineCurve b = BSplineFromControlPoints(
+      {a.control_points.back(), a.control_points.back() + Eigen::Vector3d(1, 2, 0),
+       a.control_points.back() + Eigen::Vector3d(3, 2, 1)},
+      /*degree=*/2);
+  const Stations st = CurveStations({a, b}, rule);
+  std::size_t joins = 0;
+  for (std::size_t i = 1; i < st.points_mm.size(); ++i) {
+    const double gap = (st.points_mm[i] - st.points_mm[i - 1]).norm();
+    EXPECT_LE(gap, rule.spacing_mm * (1 + 1e-3)) << i;
+    EXPECT_GT(gap, 0.5 * rule.spacing_mm) << i;  // equal steps of L / ceil(L / h) >= h / 2
+    if (st.source_index[i] != st.source_index[i - 1]) ++joins;
+  }
+  EXPECT_EQ(joins, 1u);
+  EXPECT_EQ(st.points_mm.front(), a.Evaluate(a.StartParameter()));
+  EXPECT_NEAR((st.points_mm.back() - b.Evaluate(b.EndParameter())).norm(), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace tpfit
