@@ -1,0 +1,114 @@
+// The cycle-time estimate against answers found another way: closed forms
+// for a straight line under trapezoidal motion and a circle at its
+// centripetal limit, and a time-stepped simulation of a zigzag whose
+// corners are passed at the junction-deviation speed.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "evaluation/cycle_time.h"
+#include "geometry/test_bspline_curves.h"
+#include "geometry/test_curves.h"
+
+namespace tpfit {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kClosedFormRelTol = 1e-6;
+// The simulation steps time by kSimStepS; its error is O(step) per phase.
+constexpr double kSimStepS = 1e-6;
+constexpr double kSimulationRelTol = 1e-4;
+
+MachineLimits Limits(double accel, double jerk) {
+  MachineLimits l;
+  l.max_feed_mm_per_min = 20000.0;
+  l.max_acceleration_mm_per_s2 = accel;
+  l.max_jerk_mm_per_s3 = jerk;
+  l.block_rate_per_s = kInf;
+  return l;
+}
+
+TEST(CycleTimeAnchor, StraightLineTrapezoidMatchesTheClosedForm) {
+  constexpr double kLength = 100.0, kSpeed = 100.0, kAccel = 2000.0;  // mm, mm/s, mm/s^2
+  // Rest to rest: L / v + v / a when the line is long enough to cruise.
+  ASSERT_GT(kLength, kSpeed * kSpeed / kAccel);
+  const double expected = kLength / kSpeed + kSpeed / kAccel;
+  const MachineLimits l = Limits(kAccel, 50000.0);
+  // One move, the same line as 100 collinear moves, and as a cubic.
+  EXPECT_NEAR(EstimatePolylineCycleTime(StraightLine({0, 0, 0}, {kLength, 0, 0}, 2).points, {6000.0}, l),
+              expected, kClosedFormRelTol * expected);
+  const AnalyticSamples fine = StraightLine({0, 0, 0}, {kLength, 0, 0}, 101);
+  EXPECT_NEAR(EstimatePolylineCycleTime(fine.points, std::vector<double>(100, 6000.0), l), expected,
+              kClosedFormRelTol * expected);
+  const BSplineCurve cubic = BSplineFromControlPoints({{0, 0, 0}, {20, 0, 0}, {70, 0, 0}, {kLength, 0, 0}});
+  EXPECT_NEAR(EstimateSplineCycleTime({cubic}, {6000.0}, l), expected, kClosedFormRelTol * expected);
+}
+
+TEST(CycleTimeAnchor, CircleRunsAtItsCentripetalLimit) {
+  constexpr double kRadius = 10.0, kAccel = 2000.0, kJerk = 50000.0;
+  const MachineLimits l = Limits(kAccel, kJerk);
+  // v^2 / R <= a and v^3 / R^2 <= j; the feed (200 mm/s) is above both.
+  const double v = std::min(std::sqrt(kAccel * kRadius), std::cbrt(kJerk * kRadius * kRadius));
+  ASSERT_LT(v, 12000.0 / 60.0);
+  const double length = 2 * M_PI * kRadius;
+  const double expected = length / v + v / kAccel;  // rest to rest
+  EXPECT_NEAR(EstimateSplineCycleTime({BezierCircle(kRadius, 64)}, {12000.0}, l), expected,
+              kClosedFormRelTol * expected);
+  // With the jerk bound binding instead.
+  const MachineLimits soft = Limits(kAccel, 5000.0);
+  const double vj = std::cbrt(5000.0 * kRadius * kRadius);
+  ASSERT_LT(vj, std::sqrt(kAccel * kRadius));
+  EXPECT_NEAR(EstimateSplineCycleTime({BezierCircle(kRadius, 64)}, {12000.0}, soft), length / vj + vj / kAccel,
+              kClosedFormRelTol * (length / vj));
+}
+
+// Time to run segments of `length` with corner speed `corner` between them,
+// cruise speed `cruise`, acceleration `accel`, rest to rest, by stepping the
+// motion in time: accelerate unless the braking curve to the next corner
+// (or the end) is reached, never above cruise.
+double SimulateZigzag(int segments, double length, double cruise, double corner, double accel) {
+  double t = 0.0, x = 0.0, v = 0.0;
+  const double total = segments * length;
+  while (x < total) {
+    const int k = static_cast<int>(x / length);  // segment index
+    const double next_stop = std::min(total, (k + 1) * length);
+    const double next_speed = next_stop >= total ? 0.0 : corner;
+    const double brake = std::sqrt(next_speed * next_speed + 2.0 * accel * (next_stop - x));
+    const double v_next = std::min({v + accel * kSimStepS, cruise, brake});
+    const double dx = 0.5 * (v + v_next) * kSimStepS;
+    if (dx <= 0.0) break;  // stopped exactly at the end
+    x += dx;
+    v = v_next;
+    t += kSimStepS;
+  }
+  return t;
+}
+
+TEST(CycleTimeAnchor, ZigzagWithJunctionDeviationMatchesASimulation) {
+  constexpr int kSegments = 12;
+  constexpr double kLength = 5.0, kTurn = M_PI / 3;  // each vertex turns 60 degrees
+  constexpr double kAccel = 2000.0, kJerk = 50000.0, kFeed = 6000.0;
+  MachineLimits l = Limits(kAccel, kJerk);
+  l.junction_deviation_mm = 0.01;
+  Polyline zigzag = {{0, 0, 0}};
+  for (int i = 0; i < kSegments; ++i) {
+    const double a = (i % 2 == 0 ? 0.5 : -0.5) * kTurn;
+    zigzag.push_back(zigzag.back() + kLength * Eigen::Vector3d(std::cos(a), std::sin(a), 0));
+  }
+  // The corner speed of the junction-deviation model (grbl): the arc that
+  // passes within d of the vertex, R = d cos(phi/2) / (1 - cos(phi/2)).
+  const double r = l.junction_deviation_mm * std::cos(kTurn / 2) / (1 - std::cos(kTurn / 2));
+  const double corner = std::min(std::sqrt(kAccel * r), std::cbrt(kJerk * r * r));
+  const double expected = SimulateZigzag(kSegments, kLength, kFeed / 60.0, corner, kAccel);
+  const double estimate = EstimatePolylineCycleTime(zigzag, std::vector<double>(kSegments, kFeed), l);
+  EXPECT_NEAR(estimate, expected, kSimulationRelTol * expected);
+  // The same zigzag as a degree-1 spline (a G1 fallback of the fit) slows
+  // at its knots exactly as the G01 program at its vertices.
+  EXPECT_NEAR(EstimateSplineCycleTime({BSplineFromControlPoints(zigzag, 1)}, {kFeed}, l), estimate,
+              kClosedFormRelTol * estimate);
+}
+
+}  // namespace
+}  // namespace tpfit
