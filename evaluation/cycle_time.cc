@@ -139,6 +139,7 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
   CHECK_EQ(curves.size(), feed_mm_per_min.size());
   std::vector<double> lengths, caps, station;
   Eigen::Vector3d previous_end_tangent = Eigen::Vector3d::Zero();
+  double previous_radius_limit = kInfinity;  // curvature bound at the last station
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const SplineStations st = SampleSplineStations(curves[c], /*samples_per_span=*/1,
                                                    limits.spline_sample_spacing_mm);
@@ -149,7 +150,8 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
       curves[c].EvaluateDerivatives(st.u[i], 2, d);
       const double speed_u = d[1].norm();
       const double k = speed_u > 0.0 ? d[1].cross(d[2]).norm() / (speed_u * speed_u * speed_u) : 0.0;
-      double limit = RadiusSpeedLimit(k > 0.0 ? 1.0 / k : kInfinity, limits);
+      const double radius_limit = RadiusSpeedLimit(k > 0.0 ? 1.0 / k : kInfinity, limits);
+      double limit = radius_limit;
       if (i > 0 && i + 1 < st.u.size() && st.span[i + 1] != st.span[i] && speed_u > 0.0) {
         // An interior knot of a curve that is only C0 there (a degree-1 G1
         // fallback) turns like a G01 vertex: junction model with the
@@ -172,16 +174,22 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
           station.back() = std::min({station.back(), limit,
                                      JunctionSpeedLimit(previous_end_tangent, t, limits)});
         }
+        previous_radius_limit = std::min(previous_radius_limit, radius_limit);
         continue;
       }
       const double length = st.s_mm[i] - st.s_mm[i - 1];
       if (!(length > 0.0)) {  // a degenerate span: merge into the previous station
         station.back() = std::min(station.back(), limit);
+        previous_radius_limit = std::min(previous_radius_limit, radius_limit);
         continue;
       }
       station.push_back(limit);
       lengths.push_back(length);
-      caps.push_back(std::min(speed, st.span_length_mm[st.span[i - 1]] * limits.block_rate_per_s));
+      // The curvature bound holds along the curve, not only at stations: a
+      // segment may not speed up between two stations beyond either one's.
+      caps.push_back(std::min({speed, st.span_length_mm[st.span[i - 1]] * limits.block_rate_per_s,
+                               previous_radius_limit, radius_limit}));
+      previous_radius_limit = radius_limit;
       if (i + 1 == st.u.size()) previous_end_tangent = d[1].normalized();
     }
   }

@@ -9,7 +9,10 @@
 //   within junction_deviation_mm of the vertex, R = d cos(phi/2)/(1-cos(phi/2)),
 //   and v <= sqrt(a_max R) (centripetal acceleration) and
 //   v <= cbrt(j_max R^2) (centripetal jerk v^3/R^2). phi = 0 gives no limit.
-//   Spline station with curvature k: v <= sqrt(a_max / k), v <= cbrt(j_max / k^2).
+//   Spline station with curvature k: v <= sqrt(a_max / k), v <= cbrt(j_max / k^2),
+//   on the sample segments either side of it too (a bound along the curve).
+//   An interior knot where a curve is only C0 (degree-1 G1 fallbacks) and a
+//   join between curves are corners by the junction-deviation model.
 // - Block rate: a G01 move of length L is one block: v <= L * block_rate on it;
 //   a spline knot span of arc length L is one block in the same way.
 // - Bidirectional scan: forward v_{i+1}^2 <= v_i^2 + 2 a L_i, backward the
