@@ -7,3 +7,6 @@ foreach(src ${bench_srcs})
   target_link_libraries(bench_${stem} PRIVATE tpfit benchmark::benchmark)
   target_compile_definitions(bench_${stem} PRIVATE TPFIT_DATA_DIR="${TPFIT_DATA_DIR}")
 endforeach()
+# bench_figures times the tpfit command itself (fit --out, eval with figures).
+target_compile_definitions(bench_figures PRIVATE TPFIT_BINARY="$<TARGET_FILE:tpfit_cli>")
+add_dependencies(bench_figures tpfit_cli)

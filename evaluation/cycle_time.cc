@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 
-#include "evaluation/spline_sampling.h"
 #include "geometry/bspline_kernel.h"
 
 namespace tpfit {
@@ -141,56 +140,65 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
   Eigen::Vector3d previous_end_tangent = Eigen::Vector3d::Zero();
   double previous_radius_limit = kInfinity;  // curvature bound at the last station
   for (std::size_t c = 0; c < curves.size(); ++c) {
-    const SplineStations st = SampleSplineStations(curves[c], /*samples_per_span=*/1,
-                                                   limits.spline_sample_spacing_mm);
-    if (st.u.size() < 2) continue;
+    const BSplineCurve& curve = curves[c];
     const double speed = CommandedSpeed(feed_mm_per_min[c], limits);
-    for (std::size_t i = 0; i < st.u.size(); ++i) {
-      Eigen::Vector3d d[3];
-      curves[c].EvaluateDerivatives(st.u[i], 2, d);
-      const double speed_u = d[1].norm();
-      const double k = speed_u > 0.0 ? d[1].cross(d[2]).norm() / (speed_u * speed_u * speed_u) : 0.0;
-      const double radius_limit = RadiusSpeedLimit(k > 0.0 ? 1.0 / k : kInfinity, limits);
-      double limit = radius_limit;
-      if (i > 0 && i + 1 < st.u.size() && st.span[i + 1] != st.span[i] && speed_u > 0.0) {
-        // An interior knot of a curve that is only C0 there (a degree-1 G1
-        // fallback) turns like a G01 vertex: junction model with the
-        // tangent of the span that ends at the knot.
-        const BSplineCurve& curve = curves[c];
-        const int span = FindSpan(curve.knots, curve.degree, 0.5 * (st.u[i - 1] + st.u[i]));
-        Eigen::Vector3d left[2];
-        EvaluateSpanDerivatives(curve.knots.data(), curve.degree, span, st.u[i],
-                                &curve.control_points[span - curve.degree], 1, left);
-        if (left[1].norm() > 0.0) {
-          limit = std::min(limit, JunctionSpeedLimit(left[1].normalized(), d[1] / speed_u, limits));
+    const std::vector<double> breaks = curve.Breakpoints();
+    for (std::size_t j = 0; j + 1 < breaks.size(); ++j) {
+      const int span = FindSpan(curve.knots, curve.degree, 0.5 * (breaks[j] + breaks[j + 1]));
+      const Eigen::Vector3d* local = &curve.control_points[span - curve.degree];
+      // Samples: uniform parameter steps, one per spacing of the span's
+      // control polygon (at least as long as the span); segment lengths are
+      // the chords between samples.
+      double polygon_mm = 0.0;
+      for (int i = 1; i <= curve.degree; ++i) polygon_mm += (local[i] - local[i - 1]).norm();
+      const int steps =
+          std::max(1, static_cast<int>(std::ceil(polygon_mm / limits.spline_sample_spacing_mm)));
+      const std::size_t first_segment = lengths.size();
+      Eigen::Vector3d last_point = Eigen::Vector3d::Zero();
+      for (int k = 0; k <= steps; ++k) {
+        const double u = k == steps ? breaks[j + 1] : breaks[j] + (breaks[j + 1] - breaks[j]) * k / steps;
+        Eigen::Vector3d d[3];
+        EvaluateSpanDerivatives(curve.knots.data(), curve.degree, span, u, local, 2, d);
+        const double speed_u = d[1].norm();
+        const double kappa =
+            speed_u > 0.0 ? d[1].cross(d[2]).norm() / (speed_u * speed_u * speed_u) : 0.0;
+        const double radius_limit = RadiusSpeedLimit(kappa > 0.0 ? 1.0 / kappa : kInfinity, limits);
+        const Eigen::Vector3d tangent = speed_u > 0.0 ? Eigen::Vector3d(d[1] / speed_u) : d[1];
+        if (k == 0) {
+          // The span's start is the previous span's (or curve's) end station:
+          // a corner there (a C0 knot of a degree-1 G1 fallback, or a join
+          // between curves) is a junction like a G01 vertex.
+          if (station.empty()) {
+            station.push_back(radius_limit);
+          } else {
+            station.back() = std::min({station.back(), radius_limit,
+                                       JunctionSpeedLimit(previous_end_tangent, tangent, limits)});
+          }
+          previous_radius_limit = std::min(previous_radius_limit, radius_limit);
+          last_point = d[0];
+          continue;
         }
-      }
-      if (i == 0) {
-        const Eigen::Vector3d t = speed_u > 0.0 ? Eigen::Vector3d(d[1] / speed_u) : d[1];
-        if (station.empty()) {
-          station.push_back(limit);
-        } else {
-          // The join with the previous curve: its end station is this one.
-          station.back() = std::min({station.back(), limit,
-                                     JunctionSpeedLimit(previous_end_tangent, t, limits)});
+        const double length = (d[0] - last_point).norm();
+        last_point = d[0];
+        if (k == steps) previous_end_tangent = tangent;
+        if (!(length > 0.0)) {  // a degenerate step: merge into the previous station
+          station.back() = std::min(station.back(), radius_limit);
+          previous_radius_limit = std::min(previous_radius_limit, radius_limit);
+          continue;
         }
-        previous_radius_limit = std::min(previous_radius_limit, radius_limit);
-        continue;
+        station.push_back(radius_limit);
+        lengths.push_back(length);
+        // The curvature bound holds along the curve, not only at samples: a
+        // segment may not speed up between two samples beyond either one's.
+        caps.push_back(std::min({speed, previous_radius_limit, radius_limit}));
+        previous_radius_limit = radius_limit;
       }
-      const double length = st.s_mm[i] - st.s_mm[i - 1];
-      if (!(length > 0.0)) {  // a degenerate span: merge into the previous station
-        station.back() = std::min(station.back(), limit);
-        previous_radius_limit = std::min(previous_radius_limit, radius_limit);
-        continue;
+      // Block rate: the span is one block.
+      double span_mm = 0.0;
+      for (std::size_t i = first_segment; i < lengths.size(); ++i) span_mm += lengths[i];
+      for (std::size_t i = first_segment; i < lengths.size(); ++i) {
+        caps[i] = std::min(caps[i], span_mm * limits.block_rate_per_s);
       }
-      station.push_back(limit);
-      lengths.push_back(length);
-      // The curvature bound holds along the curve, not only at stations: a
-      // segment may not speed up between two stations beyond either one's.
-      caps.push_back(std::min({speed, st.span_length_mm[st.span[i - 1]] * limits.block_rate_per_s,
-                               previous_radius_limit, radius_limit}));
-      previous_radius_limit = radius_limit;
-      if (i + 1 == st.u.size()) previous_end_tangent = d[1].normalized();
     }
   }
   if (lengths.empty()) return 0.0;

@@ -42,7 +42,8 @@ struct MachineLimits {
   double block_rate_per_s = 1000.0;
   // Junction deviation of the G01 corner model (mm).
   double junction_deviation_mm = 0.01;
-  // Spacing of the curvature samples along a spline (mm).
+  // Spacing of the curvature samples along a spline (mm): each knot span
+  // gets one uniform parameter step per this length of its control polygon.
   double spline_sample_spacing_mm = 0.1;
 
   bool IsValid(std::string* why) const;

@@ -7,6 +7,7 @@
 
 #include "base/atomic_file.h"
 #include "base/json_writer.h"
+#include "base/parallel_for.h"
 
 namespace tpfit {
 namespace {
@@ -126,43 +127,76 @@ std::string EvaluationSummaryJson(const PathEvaluation& e) {
   return w.str() + "\n";
 }
 
+namespace {
+
+// Rows of one run, appended in place without temporaries (the table has
+// millions of cells). `path_offset` is the path length before the run.
+void AppendRunRows(const EvaluatedRun& r, double path_offset, std::string* text) {
+  std::string& out = *text;
+  auto integer = [&out](std::size_t v) {
+    char buffer[24];
+    const auto end = std::to_chars(buffer, buffer + sizeof(buffer), v);
+    out.append(buffer, end.ptr);
+    out += ',';
+  };
+  const DifferentialSamples& s = r.samples;
+  const DifferentialSamples& a = r.analytic;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    integer(r.run_index);
+    integer(i);
+    integer(s.source_index[i]);
+    const double values[] = {s.s_mm[i] - s.s_mm[0], path_offset + s.s_mm[i] - s.s_mm[0],
+                             s.points_mm[i].x(), s.points_mm[i].y(), s.points_mm[i].z(),
+                             s.curvature_per_mm[i], s.jerk_per_mm2[i], s.torsion_per_mm[i],
+                             s.dkds_per_mm2[i]};
+    for (double v : values) {
+      AppendNumber(v, &out);
+      out += ',';
+    }
+    const unsigned f = r.flags[i];
+    integer(f);
+    for (unsigned mask : {kFeatureCorner, kFeatureC2Discontinuity, kFeatureInflexionMath,
+                          kFeatureInflexionEngineering, kFeatureHardBreak}) {
+      out += (f & mask) ? '1' : '0';
+      out += ',';
+    }
+    const bool has = i < a.size();
+    const double analytic[] = {has ? a.curvature_per_mm[i] : kUndefined,
+                               has ? a.jerk_per_mm2[i] : kUndefined,
+                               has ? a.torsion_per_mm[i] : kUndefined,
+                               has ? a.dkds_per_mm2[i] : kUndefined};
+    for (std::size_t k = 0; k < 4; ++k) {
+      AppendNumber(analytic[k], &out);
+      out += k + 1 < 4 ? ',' : '\n';
+    }
+  }
+}
+
+}  // namespace
+
 std::string EvaluationPointsCsv(const PathEvaluation& e) {
   std::string out =
       "run,station,source_index,s_mm,path_s_mm,x_mm,y_mm,z_mm,curvature_per_mm,jerk_per_mm2,"
       "torsion_per_mm,dkds_per_mm2,flags,corner,c2,inflexion_math,inflexion_eng,hard_break,"
       "analytic_curvature_per_mm,analytic_jerk_per_mm2,analytic_torsion_per_mm,"
       "analytic_dkds_per_mm2\n";
-  double path_offset = 0.0;
-  for (const EvaluatedRun& r : e.runs) {
-    const DifferentialSamples& s = r.samples;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      out += std::to_string(r.run_index) + "," + std::to_string(i) + "," +
-             std::to_string(s.source_index[i]) + ",";
-      const double values[] = {s.s_mm[i] - s.s_mm[0], path_offset + s.s_mm[i] - s.s_mm[0],
-                               s.points_mm[i].x(), s.points_mm[i].y(), s.points_mm[i].z(),
-                               s.curvature_per_mm[i], s.jerk_per_mm2[i], s.torsion_per_mm[i],
-                               s.dkds_per_mm2[i]};
-      for (double v : values) {
-        AppendNumber(v, &out);
-        out += ",";
-      }
-      const unsigned f = r.flags[i];
-      out += std::to_string(f) + "," + std::to_string((f & kFeatureCorner) ? 1 : 0) + "," +
-             std::to_string((f & kFeatureC2Discontinuity) ? 1 : 0) + "," +
-             std::to_string((f & kFeatureInflexionMath) ? 1 : 0) + "," +
-             std::to_string((f & kFeatureInflexionEngineering) ? 1 : 0) + "," +
-             std::to_string((f & kFeatureHardBreak) ? 1 : 0);
-      const DifferentialSamples& a = r.analytic;
-      const bool has = i < a.size();
-      for (double v : {has ? a.curvature_per_mm[i] : kUndefined, has ? a.jerk_per_mm2[i] : kUndefined,
-                       has ? a.torsion_per_mm[i] : kUndefined, has ? a.dkds_per_mm2[i] : kUndefined}) {
-        out += ",";
-        AppendNumber(v, &out);
-      }
-      out += "\n";
-    }
-    if (s.size() > 0) path_offset += s.s_mm.back() - s.s_mm.front();
+  std::vector<double> offsets(e.runs.size() + 1, 0.0);
+  for (std::size_t r = 0; r < e.runs.size(); ++r) {
+    const DifferentialSamples& s = e.runs[r].samples;
+    offsets[r + 1] = offsets[r] + (s.size() > 0 ? s.s_mm.back() - s.s_mm.front() : 0.0);
   }
+  // Runs are formatted in parallel in chunks and joined in order.
+  constexpr std::size_t kChunks = 64;
+  std::vector<std::string> chunks(std::min(kChunks, e.runs.size()));
+  ParallelFor(chunks.size(), e.options.threads, [&](std::size_t c) {
+    for (std::size_t r = c * e.runs.size() / chunks.size(); r < (c + 1) * e.runs.size() / chunks.size(); ++r) {
+      AppendRunRows(e.runs[r], offsets[r], &chunks[c]);
+    }
+  });
+  std::size_t bytes = out.size();
+  for (const std::string& c : chunks) bytes += c.size();
+  out.reserve(bytes);
+  for (const std::string& c : chunks) out += c;
   return out;
 }
 

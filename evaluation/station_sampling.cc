@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "evaluation/spline_sampling.h"
+#include "geometry/bspline_kernel.h"
 
 namespace tpfit {
 namespace {
@@ -56,25 +56,52 @@ void AddPolyline(const Polyline& vertices, const std::vector<double>& u, std::si
   }
 }
 
+// Arc-length table of a curve: per knot span, uniform parameter steps, as
+// many as kTableRefinement per h of the span's control polygon (which is at
+// least as long as the span); s is the chord sum, which at that density is
+// the arc length to a relative (h / 8)^2 k^2 / 24.
+void ArcLengthTable(const BSplineCurve& curve, double spacing_mm, std::vector<double>* u,
+                    std::vector<double>* s) {
+  const std::vector<double> breaks = curve.Breakpoints();
+  u->assign(1, breaks.front());
+  s->assign(1, 0.0);
+  Eigen::Vector3d last = curve.Evaluate(breaks.front());
+  for (std::size_t j = 0; j + 1 < breaks.size(); ++j) {
+    const int span = FindSpan(curve.knots, curve.degree, 0.5 * (breaks[j] + breaks[j + 1]));
+    double polygon_mm = 0.0;
+    for (int i = span - curve.degree + 1; i <= span; ++i) {
+      polygon_mm += (curve.control_points[i] - curve.control_points[i - 1]).norm();
+    }
+    const int steps = std::max(2, static_cast<int>(std::ceil(kTableRefinement * polygon_mm / spacing_mm)));
+    for (int k = 1; k <= steps; ++k) {
+      const double t = k == steps ? breaks[j + 1] : breaks[j] + (breaks[j + 1] - breaks[j]) * k / steps;
+      const Eigen::Vector3d p = curve.Evaluate(t);
+      u->push_back(t);
+      s->push_back(s->back() + (p - last).norm());
+      last = p;
+    }
+  }
+}
+
 // Equal arc-length steps of at most h along a curve of degree >= 2.
 void AddCurve(const BSplineCurve& curve, std::size_t source, bool skip_first,
               const StationRule& rule, Stations* out) {
-  const SplineStations table = SampleSplineStations(curve, /*samples_per_span=*/1,
-                                                    rule.spacing_mm / kTableRefinement);
-  const double length = table.s_mm.back();
+  std::vector<double> table_u, table_s;
+  ArcLengthTable(curve, rule.spacing_mm, &table_u, &table_s);
+  const double length = table_s.back();
   const int steps = std::max(1, static_cast<int>(std::ceil(length / rule.spacing_mm)));
+  std::size_t i = 0;
   for (int k = skip_first ? 1 : 0; k <= steps; ++k) {
     double u = curve.EndParameter();
     if (k < steps) {
       const double s = length * k / steps;
-      const std::size_t i = static_cast<std::size_t>(
-          std::lower_bound(table.s_mm.begin(), table.s_mm.end(), s) - table.s_mm.begin());
+      while (i + 1 < table_s.size() && table_s[i] < s) ++i;  // targets ascend
       if (i == 0) {
-        u = table.u.front();
+        u = table_u.front();
       } else {
-        const double ds = table.s_mm[i] - table.s_mm[i - 1];
-        const double t = ds > 0.0 ? (s - table.s_mm[i - 1]) / ds : 0.0;
-        u = table.u[i - 1] + t * (table.u[i] - table.u[i - 1]);
+        const double ds = table_s[i] - table_s[i - 1];
+        const double t = ds > 0.0 ? (s - table_s[i - 1]) / ds : 0.0;
+        u = table_u[i - 1] + t * (table_u[i] - table_u[i - 1]);
       }
     }
     Add(curve.Evaluate(u), source, u, out);

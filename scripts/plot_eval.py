@@ -71,8 +71,8 @@ def main(argv):
             ax.set_yscale("log")
         ax.set_xlabel("arc length (mm)")
         ax.set_ylabel(label)
-    fig.tight_layout()
-    plot_points.save(fig, argv[3])
+    plot_points.layout(fig, large)
+    plot_points.save(fig, argv[3], large=large)
     return 0
 
 

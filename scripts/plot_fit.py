@@ -69,10 +69,10 @@ def main():
         s, k = plot_points.profile(rows, "k")
         ax.semilogy(s, np.maximum(k, FLOOR), lw=lw, label=label)
     ax.set_xlabel("path length s (mm)")
-    ax.set_ylabel("curvature (1/mm), same stations and estimator")
+    ax.set_ylabel("curvature (1/mm)")
     ax.legend()
-    fig.tight_layout()
-    plot_points.save(fig, sys.argv[3], dpi=130)
+    plot_points.layout(fig, large)
+    plot_points.save(fig, sys.argv[3], dpi=130, large=large)
 
 
 if __name__ == "__main__":

@@ -13,7 +13,7 @@ import os
 
 import numpy as np
 
-MAX_SEGMENTS = 20000
+MAX_SEGMENTS = 10000
 MAX_MARKERS = 4000
 # A value along arc length is drawn as at most this many bucket maxima: a
 # figure is a few thousand pixels wide, and a long jagged line is what makes
@@ -85,8 +85,19 @@ def is_large(rows):
     return len(rows["x"]) > VECTOR_LIMIT
 
 
-def save(fig, prefix, dpi=150):
-    """prefix.png and prefix.svg, each written to a temp file and renamed."""
+def layout(fig, large):
+    """tight_layout for small figures; fixed margins for large ones, where
+    tight_layout's text measuring costs a second."""
+    if large:
+        fig.subplots_adjust(left=0.08, right=0.96, bottom=0.06, top=0.95, wspace=0.3, hspace=0.3)
+    else:
+        fig.tight_layout()
+
+
+def save(fig, prefix, dpi=150, large=False):
+    """prefix.png and prefix.svg, each written to a temp file and renamed.
+    Large paths are drawn at 100 dpi (the PNG encoding is a second at 150)."""
+    dpi = min(dpi, 100) if large else dpi
     for ext in ("png", "svg"):
         tmp = f"{prefix}.{ext}.tmp.{os.getpid()}"
         fig.savefig(tmp, dpi=dpi, format=ext)

@@ -54,14 +54,17 @@ TEST(CycleTimeAnchor, CircleRunsAtItsCentripetalLimit) {
   ASSERT_LT(v, 12000.0 / 60.0);
   const double length = 2 * M_PI * kRadius;
   const double expected = length / v + v / kAccel;  // rest to rest
+  // The estimate measures the curve by chords of about the sample spacing
+  // h, short of the arc by h^2 / (24 R^2) relative.
+  const double chord_rel = std::pow(l.spline_sample_spacing_mm / kRadius, 2) / 24.0;
   EXPECT_NEAR(EstimateSplineCycleTime({BezierCircle(kRadius, 64)}, {12000.0}, l), expected,
-              kClosedFormRelTol * expected);
+              chord_rel * expected);
   // With the jerk bound binding instead.
   const MachineLimits soft = Limits(kAccel, 5000.0);
   const double vj = std::cbrt(5000.0 * kRadius * kRadius);
   ASSERT_LT(vj, std::sqrt(kAccel * kRadius));
   EXPECT_NEAR(EstimateSplineCycleTime({BezierCircle(kRadius, 64)}, {12000.0}, soft), length / vj + vj / kAccel,
-              kClosedFormRelTol * (length / vj));
+              chord_rel * (length / vj + vj / kAccel));
 }
 
 // Time to run segments of `length` with corner speed `corner` between them,

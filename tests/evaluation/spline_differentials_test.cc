@@ -7,7 +7,6 @@
 #include "evaluation/features.h"
 #include "evaluation/path_evaluation.h"
 #include "evaluation/polyline_differentials.h"
-#include "evaluation/spline_sampling.h"
 #include "geometry/arc_length.h"
 #include "geometry/test_bspline_curves.h"
 #include "geometry/test_curves.h"
@@ -25,18 +24,6 @@ BSplineCurve HelixControlPolygon() {
   std::vector<Eigen::Vector3d> cps;
   for (int i = 0; i < 14; ++i) cps.emplace_back(4 * std::cos(0.5 * i), 4 * std::sin(0.5 * i), 0.6 * i);
   return BSplineFromControlPoints(cps);
-}
-
-TEST(SplineSampling, EverySpanGetsEnoughSamplesAndArcLengthIsExact) {
-  const BSplineCurve c = WavyTestCurve();
-  const SplineStations st = SampleSplineStations(c, 8, 0.05);
-  const double length = ArcLength(c, c.StartParameter(), c.EndParameter());
-  EXPECT_NEAR(st.s_mm.back(), length, 1e-9 * length);
-  for (std::size_t i = 1; i < st.u.size(); ++i) {
-    EXPECT_GT(st.u[i], st.u[i - 1]);
-    EXPECT_LE(st.s_mm[i] - st.s_mm[i - 1], 0.05 + 1e-12);
-  }
-  EXPECT_GE(st.u.size(), 8 * st.span_length_mm.size() + 1);
 }
 
 // Stations of `curves` at spacing h (station_sampling.h).
