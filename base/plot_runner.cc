@@ -48,7 +48,12 @@ Status FindPlotInterpreter(std::string* interpreter) {
   candidates.push_back("python3");
   std::string tried;
   for (const std::string& c : candidates) {
-    if (RunProcess({c, "-c", "import matplotlib"}, /*quiet=*/true) == 0) {
+    // find_spec locates the package without importing it (an import costs
+    // about a second, paid again by the script itself).
+    if (RunProcess({c, "-c",
+                    "import importlib.util, sys; "
+                    "sys.exit(importlib.util.find_spec('matplotlib') is None)"},
+                   /*quiet=*/true) == 0) {
       cached = c;
       *interpreter = c;
       return Status::Ok();

@@ -2,7 +2,7 @@
 // Figures are drawn by the project's Python/matplotlib scripts in scripts/,
 // reading the CSV/JSON the C++ side wrote. The first python3 on PATH may lack
 // matplotlib (it does on the project's machines), so the interpreter is
-// chosen by asking each candidate to import matplotlib.
+// chosen by asking each candidate whether it can find matplotlib.
 
 #include <string>
 #include <vector>
@@ -12,7 +12,7 @@
 namespace tpfit {
 
 // Candidates, in order: $TPFIT_PYTHON, /usr/bin/python3, python3 on PATH.
-// Returns the first that imports matplotlib; an error naming every candidate
+// Returns the first that finds matplotlib; an error naming every candidate
 // tried and how to install python3-matplotlib otherwise. Cached after the
 // first success.
 [[nodiscard]] Status FindPlotInterpreter(std::string* interpreter);

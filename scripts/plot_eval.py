@@ -46,7 +46,7 @@ def main(argv):
                             rasterized=large)
         lc.set_array(vals)
         top.add_collection(lc)
-        fig.colorbar(lc, ax=top, label="curvature (1/mm)")
+        plot_points.plain_log(fig.colorbar(lc, ax=top, label="curvature (1/mm)").ax.yaxis)
     for key, marker, colour, label in [("corner", "s", "red", "corner"),
                                        ("c2", "^", "orange", "C2 discontinuity"),
                                        ("inflexion_eng", "o", "magenta", "engineering inflexion")]:
@@ -58,7 +58,7 @@ def main(argv):
     top.set_xlabel("x (mm)")
     top.set_ylabel("y (mm)")
     total = summary.get("total", {})
-    view = f", drawn decimated ({len(idx)} of {len(rows['x'])} stations)" if len(idx) < len(rows["x"]) else ""
+    view = f"\ndrawn decimated ({len(idx)} of {len(rows['x'])} stations)" if len(idx) < len(rows["x"]) else ""
     top.set_title(f"{os.path.basename(summary.get('source', ''))}: {summary.get('path_kind', '')}, "
                   f"length {total.get('length_mm', 0):.1f} mm, "
                   f"cycle time {total.get('cycle_time_s', 0):.2f} s{view}", fontsize="small")
@@ -69,6 +69,7 @@ def main(argv):
         ax.plot(s, v, lw=0.6)
         if len(v):
             ax.set_yscale("log")
+            plot_points.plain_log(ax.yaxis)
         ax.set_xlabel("arc length (mm)")
         ax.set_ylabel(label)
     plot_points.layout(fig, large)

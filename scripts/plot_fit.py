@@ -63,11 +63,12 @@ def main():
         ax.set_ylabel("y (mm)")
         if ax.get_legend_handles_labels()[0]:
             ax.legend(loc="upper right", fontsize=7)
-        fig.colorbar(lc, ax=ax, label="curvature (1/mm)")
+        plot_points.plain_log(fig.colorbar(lc, ax=ax, label="curvature (1/mm)").ax.yaxis)
     ax = fig.add_subplot(grid[1, :])
     for rows, lw, label in ((before, 0.5, "input G01"), (after, 0.7, "fitted")):
         s, k = plot_points.profile(rows, "k")
         ax.semilogy(s, np.maximum(k, FLOOR), lw=lw, label=label)
+    plot_points.plain_log(ax.yaxis)
     ax.set_xlabel("path length s (mm)")
     ax.set_ylabel("curvature (1/mm)")
     ax.legend()

@@ -12,6 +12,7 @@ import math
 import os
 
 import numpy as np
+from matplotlib import ticker
 
 MAX_SEGMENTS = 10000
 MAX_MARKERS = 4000
@@ -79,6 +80,13 @@ def profile(rows, key, s_key="path_s_mm"):
     s = rows[s_key][idx]
     keep = np.isfinite(v) & (v > 0)
     return s[keep], v[keep]
+
+
+def plain_log(axis):
+    """Log-axis labels as plain numbers, no minor labels: the default
+    scientific labels go through mathtext, whose parser costs half a second."""
+    axis.set_major_formatter(ticker.LogFormatter(labelOnlyBase=True))
+    axis.set_minor_formatter(ticker.NullFormatter())
 
 
 def is_large(rows):
