@@ -26,6 +26,9 @@ DEFINE_double(block_rate, 1000.0, "eval: controller block rate limit, blocks/s (
 DEFINE_double(junction_deviation_mm, 0.01, "eval: corner model junction deviation, mm");
 DEFINE_double(corner_angle_deg, 30.0, "eval: turning angle above which a G01 vertex is a corner");
 DEFINE_double(c2_factor, 3.0, "eval: K of the C2 discontinuity rule (paper: 3-5)");
+DEFINE_double(station_spacing_mm, 0.0,
+              "eval: station spacing h; 0 = the program's median G01 segment length. Give the "
+              "input's h (summary.json station_spacing_mm) to judge a fitted g1 program alike");
 
 namespace tpfit::apps {
 namespace {
@@ -62,6 +65,7 @@ int RunEval(const std::vector<std::string>& positional) {
   options.tolerance_mm = FLAGS_tolerance;
   options.corner_angle_rad = FLAGS_corner_angle_deg * M_PI / 180.0;
   options.c2_factor = FLAGS_c2_factor;
+  options.station_spacing_mm = FLAGS_station_spacing_mm;
   MachineLimits limits;
   limits.max_feed_mm_per_min = FLAGS_feed_cap_mm_per_min;
   limits.max_acceleration_mm_per_s2 = LimitOrInfinity(FLAGS_accel_mm_per_s2);

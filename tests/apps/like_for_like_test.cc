@@ -1,0 +1,92 @@
+// End to end: a circle given as a G01 program, fitted by `tpfit fit` (its
+// splines, output/ of --out) and printed by the g1 dialect (evaluated again
+// by `tpfit eval` at the input's station spacing) has one curvature on all
+// three sides.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+namespace {
+
+constexpr double kRadiusMm = 5.0;
+constexpr double kSpacingMm = 0.2;
+// The input is printed with 4 decimals: a rounding of 5e-5 mm moves a
+// three-point curvature over 0.2 mm chords by up to 4 * 5e-5 / c^2 (2.5 %),
+// its mean far less. The fit is printed with 6: the g1 writer leaves chords
+// as short as 0.05 mm at span ends, where 4 decimals would move the
+// curvature by up to about 15 % (measured: max k R = 1.14 on this circle).
+constexpr double kMeanRelTol = 0.01;
+constexpr double kMaxRelTol = 0.05;
+
+std::string ReadAll(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A number field of the "total" object of a summary.json (or a top-level one).
+double Field(const std::string& json, const std::string& name, bool in_total) {
+  std::size_t from = in_total ? json.find("\"total\":{") : 0;
+  EXPECT_NE(from, std::string::npos);
+  const std::size_t at = json.find("\"" + name + "\":", from);
+  EXPECT_NE(at, std::string::npos) << name;
+  return std::strtod(json.c_str() + at + name.size() + 3, nullptr);
+}
+
+void RunTpfit(const std::string& args, const std::filesystem::path& log) {
+  const std::string command = std::string(TPFIT_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command << "\n" << ReadAll(log);
+}
+
+TEST(LikeForLikeCommand, CircleHasOneCurvatureAsG01AsSplineAndAsPrintedChords) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("tpfit_like_for_like_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const int points = static_cast<int>(std::ceil(2 * M_PI * kRadiusMm / kSpacingMm));
+  {
+    std::ofstream g(dir / "circle.nc");
+    g << "G21 G90 G17\nG0 X" << kRadiusMm << " Y0 Z0\nG1 F1000\n";
+    char line[96];
+    for (int i = 1; i <= points; ++i) {
+      const double t = 2 * M_PI * i / points;
+      std::snprintf(line, sizeof(line), "G1 X%.4f Y%.4f\n", kRadiusMm * std::cos(t), kRadiusMm * std::sin(t));
+      g << line;
+    }
+    g << "M2\n";
+  }
+  const std::string circle = (dir / "circle.nc").string();
+  RunTpfit("fit " + circle + " --tolerance 0.01 --decimals 6 -o " + (dir / "fitted.nc").string() + " --out " +
+          (dir / "fit").string() + " --figures=false",
+      dir / "fit.log");
+  const std::string input = ReadAll(dir / "fit/input/summary.json");
+  const std::string output = ReadAll(dir / "fit/output/summary.json");
+  const double h = Field(input, "station_spacing_mm", false);
+  EXPECT_NEAR(Field(output, "station_spacing_mm", false), h, 1e-12);  // the output seen alike
+  char spacing[32];
+  std::snprintf(spacing, sizeof(spacing), "%.17g", h);
+  RunTpfit("eval " + (dir / "fitted.nc").string() + " --station_spacing_mm " + spacing + " --out " +
+          (dir / "printed").string() + " --figures=false",
+      dir / "eval.log");
+  const std::string printed = ReadAll(dir / "printed/summary.json");
+  EXPECT_NEAR(Field(printed, "station_spacing_mm", false), h, 1e-12);
+
+  for (const std::string* side : {&input, &output, &printed}) {
+    EXPECT_NEAR(Field(*side, "mean_curvature_per_mm", true) * kRadiusMm, 1.0, kMeanRelTol);
+    EXPECT_NEAR(Field(*side, "max_curvature_per_mm", true) * kRadiusMm, 1.0, kMaxRelTol);
+    EXPECT_EQ(Field(*side, "num_inflexions_math", true), 0.0);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
