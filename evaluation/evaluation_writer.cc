@@ -17,6 +17,7 @@ void WriteMetrics(const PathMetrics& m, JsonWriter* w) {
       .Field("length_mm", m.length_mm)
       .Field("max_curvature_per_mm", m.max_curvature_per_mm)
       .Field("mean_curvature_per_mm", m.mean_curvature_per_mm)
+      .Field("integral_curvature_rad", m.IntegralCurvature())
       .Field("integral_abs_dkds_per_mm", m.integral_abs_dkds_per_mm)
       .Field("dkds_sign_changes", m.dkds_sign_changes)
       .Field("max_jerk_per_mm2", m.max_jerk_per_mm2)

@@ -34,6 +34,9 @@ struct PathMetrics {
   double cycle_time_s = 0.0;
   // Weight of the mean: length over which k is defined (mm).
   double curvature_defined_length_mm = 0.0;
+
+  // Integral of k ds over that length (rad): the total turning.
+  double IntegralCurvature() const { return mean_curvature_per_mm * curvature_defined_length_mm; }
 };
 
 // The differential part of the metrics (counts of features, knot jumps and

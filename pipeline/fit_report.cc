@@ -127,6 +127,7 @@ std::string FitSummaryMarkdown(const FitReportInput& r, const PathEvaluation& in
   Row(md, "engineering inflexions", n(a.num_inflexions_engineering), n(b.num_inflexions_engineering));
   Row(md, "max curvature (1/mm)", Number(a.max_curvature_per_mm), Number(b.max_curvature_per_mm));
   Row(md, "mean curvature (1/mm)", Number(a.mean_curvature_per_mm), Number(b.mean_curvature_per_mm));
+  Row(md, "integral of k ds (rad)", Number(a.IntegralCurvature()), Number(b.IntegralCurvature()));
   Row(md, "integral of abs(dk/ds) ds (1/mm)", Number(a.integral_abs_dkds_per_mm),
       Number(b.integral_abs_dkds_per_mm));
   Row(md, "dk/ds sign changes", n(a.dkds_sign_changes), n(b.dkds_sign_changes));

@@ -5,14 +5,14 @@
 # machine.txt (nproc, lscpu). Environment:
 #   TPFIT_BUILD_DIR  build directory (default build/release)
 #   TPFIT_JOBS       build jobs (default nproc)
-#   TPFIT_BENCH      benchmarks to run (default "pipeline fit scaling memory")
+#   TPFIT_BENCH      benchmarks to run (default "pipeline fit scaling memory figures")
 #   TPFIT_BENCH_FILTER  --benchmark_filter regex for pipeline/scaling (default all)
 #   TPFIT_MEMORY_MOVES  generated moves for the memory runs (default 1000000)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${TPFIT_BUILD_DIR:-build/release}
 JOBS=${TPFIT_JOBS:-$(nproc)}
-BENCHES=${TPFIT_BENCH:-pipeline fit scaling memory}
+BENCHES=${TPFIT_BENCH:-pipeline fit scaling memory figures}
 FILTER=${TPFIT_BENCH_FILTER:-.}
 MEMORY_MOVES=${TPFIT_MEMORY_MOVES:-1000000}
 OUT=results/perf
