@@ -1,12 +1,12 @@
 """Shared by plot_eval.py and plot_fit.py: reading an evaluation's points.csv
 quickly, and a decimated view of large paths so that figures take seconds.
 
-points.csv keeps every station; a figure of a path with more than
-MAX_SEGMENTS stations draws one segment per bucket of consecutive stations,
-coloured by the bucket's largest value (so peaks stay visible), and at most
-MAX_MARKERS markers per feature kind (the legend gives the full count). The
-SVG keeps every segment as a vector only up to VECTOR_LIMIT stations; above
-it the heavy artists are rasterised inside the SVG, which stays small.
+points.csv keeps every station. A path of up to VECTOR_LIMIT stations is
+drawn whole, as vectors in the SVG. A larger one is drawn as MAX_SEGMENTS
+segments, one per bucket of consecutive stations, coloured by the bucket's
+largest value (so peaks stay visible), with at most MAX_MARKERS markers per
+feature kind (the legend gives the full count), its heavy artists rasterised
+inside the SVG, which stays small.
 """
 import math
 import os
@@ -20,7 +20,7 @@ MAX_MARKERS = 4000
 # figure is a few thousand pixels wide, and a long jagged line is what makes
 # matplotlib slow.
 MAX_PROFILE_POINTS = 3000
-VECTOR_LIMIT = 20000
+VECTOR_LIMIT = 10000  # about 2 MB of SVG
 
 
 def read_points(path, columns):
@@ -35,7 +35,7 @@ def read_points(path, columns):
 def kept_stations(run):
     """Station indices drawn: every step-th one plus each run's first and last."""
     n = len(run)
-    step = max(1, math.ceil(n / MAX_SEGMENTS))
+    step = 1 if n <= VECTOR_LIMIT else math.ceil(n / MAX_SEGMENTS)
     if step == 1:
         return np.arange(n)
     starts = np.flatnonzero(np.diff(run)) + 1
