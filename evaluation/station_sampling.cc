@@ -29,8 +29,9 @@ void Add(const Eigen::Vector3d& p, std::size_t source, double u, Stations* out) 
   out->u.push_back(u);
 }
 
-// Vertices a..b of `vertices` (u[j] their parameters, or NaN), with new points
-// on the long segments; vertex j's station index goes to vertex_station[j].
+// The vertices (u[j] their parameters, or NaN) with new points on the long
+// segments; vertex j's station index goes to vertex_station[j] (polylines
+// only: a curve after the first skips its start, the previous end).
 void AddPolyline(const Polyline& vertices, const std::vector<double>& u, std::size_t source_of_curve,
                  bool sources_are_vertices, bool skip_first, const StationRule& rule,
                  Stations* out, std::vector<std::size_t>* vertex_station) {
@@ -47,11 +48,8 @@ void AddPolyline(const Polyline& vertices, const std::vector<double>& u, std::si
         }
       }
     }
+    if (j == 0 && skip_first) continue;  // the previous curve's end station
     if (vertex_station != nullptr) vertex_station->push_back(out->points_mm.size());
-    if (j == 0 && skip_first) {
-      if (vertex_station != nullptr) vertex_station->back() -= 1;
-      continue;
-    }
     Add(vertices[j], source, u[j], out);
   }
 }
