@@ -62,8 +62,9 @@ struct RunFitStats {
 
 struct RunFitResult {
   std::vector<FittedPiece> pieces;  // in path order, contiguous
-  // The hard breaks (indices into the run's points; kept exactly by the
-  // pieces): the shape corners of the evaluation.
+  // The hard breaks (indices into the run's points, ascending; kept exactly
+  // by the pieces): the paper method's HBPs, the span method's corner
+  // breaks. The shape corners of the evaluation.
   std::vector<std::size_t> hbp_indices;
   RunFitStats stats;
   std::vector<std::string> notes;   // fallbacks and failures, for the report
@@ -77,11 +78,14 @@ struct RunPlan {
   // Per hard-break span: its subsections [first, last] (indices into
   // pre.subsections, inclusive) and feed.
   struct Span {
-    std::size_t first_subsection = 0;
+    std::size_t first_subsection = 0;  // paper method
     std::size_t last_subsection = 0;
+    std::size_t first_point = 0;  // span method: positions in pre.reduced_points
+    std::size_t last_point = 0;
     double feed_mm_per_min = 0.0;
   };
   std::vector<Span> spans;
+  FitMethod method = FitMethod::kPaper;
 };
 
 struct SpanFitResult {
