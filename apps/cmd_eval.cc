@@ -12,8 +12,11 @@
 #include "apps/common_flags.h"
 #include "base/plot_runner.h"
 #include "evaluation/evaluation_writer.h"
+#include "base/parallel_for.h"
 #include "evaluation/path_evaluation.h"
 #include "io/gcode_reader.h"
+#include "pipeline/fit_pipeline_options.h"
+#include "pipeline/hbp_identification.h"
 
 DEFINE_double(feed_cap_mm_per_min, 10000.0,
               "eval: machine feed cap; the cycle time uses min(program feed, this)");
@@ -23,6 +26,9 @@ DEFINE_double(block_rate, 1000.0, "eval: controller block rate limit, blocks/s (
 DEFINE_double(junction_deviation_mm, 0.01, "eval: corner model junction deviation, mm");
 DEFINE_double(corner_angle_deg, 30.0, "eval: turning angle above which a G01 vertex is a corner");
 DEFINE_double(c2_factor, 3.0, "eval: K of the C2 discontinuity rule (paper: 3-5)");
+DEFINE_double(station_spacing_mm, 0.0,
+              "eval: station spacing h; 0 = the program's median G01 segment length. Give the "
+              "input's h (summary.json station_spacing_mm) to judge a fitted g1 program alike");
 
 namespace tpfit::apps {
 namespace {
@@ -36,6 +42,22 @@ int Fail(const Status& s) {
   return s.ExitCode();
 }
 
+// The shape corners are the hard breaks (paper section 4), found with the
+// options `tpfit fit` uses by default.
+std::vector<std::vector<std::size_t>> HardBreaks(const ToolPath& path, int threads) {
+  const HbpOptions hbp = FitPipelineOptions().preprocess.hbp;
+  std::vector<std::vector<std::size_t>> out(path.runs.size());
+  ParallelFor(path.runs.size(), threads, [&](std::size_t r) {
+    const G1Run& run = path.runs[r];
+    if (run.points_mm.empty()) return;
+    const bool feeds = run.feed_mm_per_min.size() + 1 == run.points_mm.size();
+    out[r] = IdentifyHardBreaks(run.points_mm, feeds ? run.feed_mm_per_min : std::vector<double>(),
+                                hbp)
+                 .hbp_indices;
+  });
+  return out;
+}
+
 int RunEval(const std::vector<std::string>& positional) {
   if (positional.size() != 1) return UsageError(kVerb, "expected one G-code FILE");
   EvaluationOptions options;
@@ -43,6 +65,7 @@ int RunEval(const std::vector<std::string>& positional) {
   options.tolerance_mm = FLAGS_tolerance;
   options.corner_angle_rad = FLAGS_corner_angle_deg * M_PI / 180.0;
   options.c2_factor = FLAGS_c2_factor;
+  options.station_spacing_mm = FLAGS_station_spacing_mm;
   MachineLimits limits;
   limits.max_feed_mm_per_min = FLAGS_feed_cap_mm_per_min;
   limits.max_acceleration_mm_per_s2 = LimitOrInfinity(FLAGS_accel_mm_per_s2);
@@ -66,8 +89,9 @@ int RunEval(const std::vector<std::string>& positional) {
       std::fprintf(stderr, "tpfit eval: run %zu/%zu\n", done, total);
     }
   };
+  const std::vector<std::vector<std::size_t>> corners = HardBreaks(program.toolpath, FLAGS_threads);
   const PathEvaluation evaluation =
-      EvaluateToolPath(program.toolpath, options, limits, /*corner_points=*/nullptr, progress);
+      EvaluateToolPath(program.toolpath, options, limits, &corners, progress);
   if (Status s = WriteEvaluationOutputs(evaluation, out_dir); !s.ok()) return Fail(s);
   if (FLAGS_figures) {
     const std::string script = std::string(TPFIT_SCRIPTS_DIR) + "/plot_eval.py";

@@ -22,7 +22,8 @@ struct PathMetrics {
   std::size_t dkds_sign_changes = 0;
   double max_jerk_per_mm2 = 0.0;
   double max_abs_torsion_per_mm = 0.0;
-  std::size_t num_corners = 0;
+  std::size_t num_corners = 0;  // turning-angle corners and passed-in hard breaks
+  std::size_t num_hard_breaks = 0;  // of those, the stations passed in as hard breaks
   std::size_t num_c2_discontinuities = 0;
   std::size_t num_inflexions_math = 0;
   std::size_t num_inflexions_engineering = 0;
@@ -33,6 +34,9 @@ struct PathMetrics {
   double cycle_time_s = 0.0;
   // Weight of the mean: length over which k is defined (mm).
   double curvature_defined_length_mm = 0.0;
+
+  // Integral of k ds over that length (rad): the total turning.
+  double IntegralCurvature() const { return mean_curvature_per_mm * curvature_defined_length_mm; }
 };
 
 // The differential part of the metrics (counts of features, knot jumps and

@@ -172,8 +172,15 @@ RunFitResult AssembleRun(const G1Run& run, const RunPlan& plan, std::vector<Span
   if (plan.method == FitMethod::kPaper) {
     result.stats.hbps = plan.pre.hbp.hbp_positions.size();
     result.stats.subsections = plan.pre.subsections.size();
+    result.hbp_indices = plan.pre.hbp.hbp_indices;
   } else {
     result.stats.hbps = plan.spans.size() + 1;  // corners, feed changes, both run ends
+    for (const RunPlan::Span& span : plan.spans) {
+      result.hbp_indices.push_back(plan.pre.hbp.reduced_indices[span.first_point]);
+    }
+    if (!plan.spans.empty()) {
+      result.hbp_indices.push_back(plan.pre.hbp.reduced_indices[plan.spans.back().last_point]);
+    }
   }
   result.stats.preprocess_s = plan.pre.stats.hbp_time_s + plan.pre.stats.subsection_time_s +
                               plan.pre.stats.smoothing_time_s;

@@ -63,6 +63,10 @@ struct RunFitStats {
 
 struct RunFitResult {
   std::vector<FittedPiece> pieces;  // in path order, contiguous
+  // The hard breaks (indices into the run's points, ascending; kept exactly
+  // by the pieces): the paper method's HBPs, the span method's corner
+  // breaks. The shape corners of the evaluation.
+  std::vector<std::size_t> hbp_indices;
   RunFitStats stats;
   std::vector<std::string> notes;   // fallbacks and failures, for the report
 };
