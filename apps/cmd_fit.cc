@@ -12,6 +12,7 @@
 #include "apps/common_flags.h"
 #include "apps/fit_artifacts.h"
 #include "base/atomic_file.h"
+#include "base/output_target.h"
 #include "evaluation/tolerance_estimate.h"
 #include "experiments/fit_option_table.h"
 #include "io/gcode_reader.h"
@@ -29,6 +30,13 @@ DEFINE_bool(allow_violations, false,
 DEFINE_string(set, "", "fit/compare/sweep: option overrides key=value,key=value (see README)");
 DEFINE_double(mu, -1.0, "fit: smoothing weight mu in [0,1]; -1 keeps the default (0.8)");
 DEFINE_int32(min_run_moves, 3, "fit: G1 runs with fewer moves pass through unchanged");
+DEFINE_bool(strict, false,
+            "fit: refuse an input without a program end (M2, M30 or a closing %), which may "
+            "be truncated; without it that is a note");
+DEFINE_bool(force, false, "fit: replace a read-only -o file");
+DEFINE_bool(block_delete, false,
+            "fit: the controller's block delete switch: true skips '/' blocks (rs274 -b), "
+            "false executes them; the fit is certified under this assumption");
 DEFINE_bool(estimate_tolerance, false,
             "fit: print the CAM chordal tolerance estimated from the G01 points and the "
             "suggested fit tolerance (half of it), then exit without fitting");
@@ -80,8 +88,13 @@ int RunFit(const std::vector<std::string>& args) {
     return UsageError("fit", "missing -o OUT (the fitted G-code file)");
   }
   const std::string input = args[0];
-  if (!FLAGS_o.empty() && std::filesystem::absolute(FLAGS_o) == std::filesystem::absolute(input)) {
+  if (!FLAGS_o.empty() && SameFile(FLAGS_o, input)) {
     return UsageError("fit", "-o must not be the input file");
+  }
+  if (!FLAGS_o.empty()) {  // before the work, not after it
+    OutputTargetOptions target;
+    target.force = FLAGS_force;
+    if (Status s = CheckOutputTarget(FLAGS_o, target); !s.ok()) return Fail(s);
   }
 
   FitPipelineOptions options;
@@ -99,7 +112,12 @@ int RunFit(const std::vector<std::string>& args) {
   if (Status s = ParseSplineDialect(FLAGS_dialect, &dialect); !s.ok()) return Fail(s);
 
   Program program;
-  if (Status s = ReadProgramFile(input, &program); !s.ok()) return Fail(s);
+  ReadOptions read_options;
+  read_options.block_delete = FLAGS_block_delete;
+  if (Status s = ReadProgramFile(input, &program, read_options); !s.ok()) return Fail(s);
+  if (FLAGS_strict) {
+    if (Status s = CheckProgramEnd(program); !s.ok()) return Fail(s);
+  }
   for (const std::string& note : program.notes) std::cerr << "note: " << note << "\n";
   if (FLAGS_estimate_tolerance) {
     const ToleranceEstimate e = EstimateToleranceFromG01(program.toolpath);

@@ -3,6 +3,7 @@
 // into place, so a reader (or a killed run) sees the old file or the new one,
 // never half of one.
 
+#include <cstddef>
 #include <fstream>
 #include <string>
 
@@ -11,7 +12,12 @@
 namespace tpfit {
 
 // Streams into "<path>.tmp.<pid>.<n>"; Commit() flushes, fsyncs and renames it
-// to `path`. Destroying an uncommitted file removes the temporary.
+// to `path`, then fsyncs the directory (a rename is atomic but not durable
+// until then). Destroying an uncommitted file removes the temporary; the
+// temporaries of processes that no longer exist (killed with SIGKILL) are
+// removed when the next file of the same name is opened. Commit refuses to
+// replace anything but a regular file (CheckReplaceable), and failures name
+// their cause (e.g. "No space left on device").
 class AtomicOutputFile {
  public:
   explicit AtomicOutputFile(std::string path);
@@ -32,11 +38,24 @@ class AtomicOutputFile {
   bool committed_ = false;
 };
 
+// Ok when `path` does not exist or is a regular file; otherwise an IoError
+// naming what it is (a symbolic link, FIFO, device node or directory), which
+// a rename would replace.
+[[nodiscard]] Status CheckReplaceable(const std::string& path);
+
 // Writes `content` to `path` atomically.
 [[nodiscard]] Status WriteFileAtomically(const std::string& path, const std::string& content);
 
-// Reads a whole file; the error names the path.
-[[nodiscard]] Status ReadFile(const std::string& path, std::string* content);
+// Largest file ReadFile reads by default (1 GiB).
+constexpr std::size_t kDefaultMaxReadBytes = std::size_t{1} << 30;
+
+// Reads a whole file once, as one stable snapshot; the error names the path.
+// Refused: more than `max_bytes` (so a device such as /dev/zero cannot fill
+// memory), and a regular file that changes while it is read (its size,
+// mtime or inode differ after the read, or fewer bytes came than it had):
+// a torn copy of a file being rewritten is never taken for the file.
+[[nodiscard]] Status ReadFile(const std::string& path, std::string* content,
+                              std::size_t max_bytes = kDefaultMaxReadBytes);
 
 // Creates a directory and its parents; ok when it already exists.
 [[nodiscard]] Status MakeDirectories(const std::string& path);

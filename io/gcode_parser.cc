@@ -23,6 +23,22 @@ inline bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 inline char ToUpper(char c) { return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 32) : c; }
 inline bool IsAlpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 
+// Whether an out-of-range number is too small (an underflow) rather than
+// too large: a negative exponent, or no non-zero digit before the point.
+bool IsUnderflow(std::string_view number) {
+  const std::size_t e = number.find_first_of("eE");
+  if (e != std::string_view::npos) return number.substr(e + 1).find('-') != std::string_view::npos;
+  for (const char c : number.substr(0, number.find('.'))) {
+    if (c >= '1' && c <= '9') return false;
+  }
+  return true;
+}
+
+std::string OutOfRangeText(std::string_view number) {
+  return IsUnderflow(number) ? "underflows (too small for a double)"
+                             : "overflows (out of range for a double)";
+}
+
 class LineParser {
  public:
   LineParser(std::string_view text, const std::string& source_name, int line, Block* block,
@@ -129,7 +145,7 @@ class LineParser {
       const auto [ptr, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
       if (ec == std::errc::result_out_of_range && ptr == number.data() + number.size()) {
         return ErrorAt(letter_pos, "number '" + std::string(number) + "' after '" + letter +
-                                       "' overflows (out of range for a double)");
+                                       "' " + OutOfRangeText(number));
       }
       return ErrorAt(letter_pos,
                      "malformed number '" + std::string(number) + "' after '" + letter + "'");
@@ -145,7 +161,7 @@ class LineParser {
     const auto [ptr, ec] = std::from_chars(first, text_.data() + end, word.value);
     if (ec == std::errc::result_out_of_range || !std::isfinite(word.value)) {
       return ErrorAt(letter_pos, "number '" + std::string(number) + "' after '" + letter +
-                                     "' overflows (out of range for a double)");
+                                     "' " + OutOfRangeText(number));
     }
     if (ec != std::errc() || ptr != text_.data() + end) {
       return ErrorAt(letter_pos,
@@ -193,6 +209,33 @@ Status ParseLine(std::string_view line_text, const std::string& source_name, int
   return status;
 }
 
+namespace {
+
+// M2 or M30 in a block that is always executed.
+bool EndsProgram(const Block& block, const std::vector<Word>& words) {
+  if (block.kind != Block::Kind::kCode || block.block_delete) return false;
+  for (std::uint32_t i = block.first_word; i < block.first_word + block.num_words; ++i) {
+    if (words[i].letter == 'M' && (words[i].value == 2.0 || words[i].value == 30.0)) return true;
+  }
+  return false;
+}
+
+// Old Mac files end lines with CR alone; read as one line, their first
+// error would name a word far from its real place.
+Status CheckNotCrOnly(std::string_view text, const std::string& source_name) {
+  if (std::memchr(text.data(), '\n', text.size()) != nullptr) return Status::Ok();
+  const std::size_t cr = text.find('\r');
+  if (cr == std::string_view::npos || text.find_first_not_of(" \t\r", cr) == std::string_view::npos) {
+    return Status::Ok();
+  }
+  return Status::InvalidInputAt(
+      SourceLocation{source_name, 1, static_cast<int>(cr) + 1},
+      "line endings are CR only (old Mac text): rs274 and tpfit would read the whole file as "
+      "one line; convert them first, e.g. tr '\\r' '\\n'");
+}
+
+}  // namespace
+
 Status ParseBlocks(std::string_view source_text, const std::string& source_name,
                    Program* program) {
   program->source_name = source_name;
@@ -200,6 +243,8 @@ Status ParseBlocks(std::string_view source_text, const std::string& source_name,
   const std::string_view text(*program->text);
   program->blocks.clear();
   program->words.clear();
+  program->has_program_end = false;
+  if (Status s = CheckNotCrOnly(text, source_name); !s.ok()) return s;
   // One block per line: count them first so the block list is allocated once.
   std::size_t num_lines = 1;
   for (const char* p = text.data(); (p = static_cast<const char*>(std::memchr(
@@ -214,6 +259,7 @@ Status ParseBlocks(std::string_view source_text, const std::string& source_name,
   std::size_t num_crlf = 0;
   std::size_t pos = 0;
   int line = 0;
+  bool seen_content = false;  // a non-blank line before this one
   while (pos < text.size()) {
     ++line;
     const void* found = std::memchr(text.data() + pos, '\n', text.size() - pos);
@@ -228,10 +274,24 @@ Status ParseBlocks(std::string_view source_text, const std::string& source_name,
     if (ending == LineEnding::kCrLf) ++num_crlf;
     Block& block = program->blocks.emplace_back();
     block.ending = ending;
-    Status status =
-        ParseLine(text.substr(pos, end - pos), source_name, line, &block, &program->words);
-    if (!status.ok()) return status;
+    const std::string_view line_text = text.substr(pos, end - pos);
     pos = next;
+    if (program->has_program_end) {  // kept verbatim, not read (as rs274 does)
+      block.raw = line_text;
+      block.line = line;
+      block.kind = Block::Kind::kAfterEnd;
+      block.first_word = static_cast<std::uint32_t>(program->words.size());
+      continue;
+    }
+    Status status = ParseLine(line_text, source_name, line, &block, &program->words);
+    if (!status.ok()) return status;
+    // A `%` after anything else closes the program; the first one opens it.
+    if (block.kind == Block::Kind::kPercent) {
+      program->has_program_end = seen_content;
+    } else if (EndsProgram(block, program->words)) {
+      program->has_program_end = true;
+    }
+    if (line_text.find_first_not_of(" \t\r") != std::string_view::npos) seen_content = true;
   }
   program->dominant_line_ending = num_crlf > num_lf ? LineEnding::kCrLf : LineEnding::kLf;
   return Status::Ok();

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "io/arc_geometry.h"
+#include "io/word_limits.h"
 
 namespace tpfit {
 namespace {
@@ -81,15 +82,35 @@ Status MachineState::CollectWords(const Block& block, WordRange block_words,
                     "two G codes of the same modal group in one block ('G" +
                         std::string(block.NumberText(word)) + "')");
       }
+      if (info->code == GCode::kLatheDiameter) {
+        return Fail(block, word.column,
+                    "G7 (lathe diameter mode) is not supported: X words would be diameters");
+      }
       slot = {true, *info, word.column};
       continue;
     }
-    if (word.letter == 'M') continue;  // M codes pass through
+    if (word.letter == 'M') {  // M codes pass through, except those that change state
+      if (const auto why = CheckMCode(word.value)) return Fail(block, word.column, *why);
+      continue;
+    }
     BlockWords::Letter& slot = words->letters[word.letter - 'A'];
     if (slot.present) {
       return Fail(block, word.column, std::string("repeated '") + word.letter + "' word");
     }
     slot = {true, word.value, word.column};
+  }
+  // Ranges are checked in the units this block is read in (a G20/G21 in it
+  // applies to its own words).
+  LengthUnits units = units_;
+  if (const auto& g = words->Group(ModalGroup::kUnits); g.present) {
+    units = g.info.code == GCode::kInch ? LengthUnits::kInch : LengthUnits::kMillimetre;
+  }
+  for (const Word& word : block_words) {
+    if (word.letter == 'G' || word.letter == 'M') continue;
+    if (const auto why =
+            CheckWordRange(word.letter, word.value, units, std::string(block.NumberText(word)))) {
+      return Fail(block, word.column, *why);
+    }
   }
   return Status::Ok();
 }
@@ -362,6 +383,7 @@ Status MachineState::Execute(const Program& program, std::size_t block_index,
   const Block& block = program.blocks[block_index];
   const WordRange block_words = program.WordsOf(block);
   if (block.kind != Block::Kind::kCode || block_words.empty()) return Status::Ok();
+  if (block.block_delete && block_delete_) return Status::Ok();  // the switch skips it
   if (!block.o_keyword.empty()) {
     return Fail(block, block_words.front().column,
                 "O-word control flow '" + block.o_keyword + "' is not supported");

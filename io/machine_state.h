@@ -18,9 +18,12 @@
 //   makes the named axes unknown; G10 L20 on it sets them to the values.
 // - G38.x probes stop at an unknown point: the named axes become unknown.
 // Canned cycles (G73, G76, G81-G89), splines (G5.x), G33 and O-word control
-// flow are rejected as unsupported. Blocks with `/` are executed (block
-// delete off, as rs274 without -b). Everything else (S, T, M, G4, G43, G40,
-// G64, ...) changes no position and is kept by the caller as pass-through.
+// flow, G7 diameter mode, M70-M73 (modal save/restore) and M98/M99
+// (subprograms) are rejected as unsupported, and words out of the ranges of
+// word_limits.h are rejected. Blocks with `/` are executed when the block
+// delete switch is off (rs274's default) and skipped when it is on (rs274
+// -b). Everything else (S, T, M, G4, G43, G40, G64, ...) changes no position
+// and is kept by the caller as pass-through.
 
 #include <array>
 #include <cstddef>
@@ -35,7 +38,9 @@ namespace tpfit {
 
 class MachineState {
  public:
-  explicit MachineState(std::string source_name) : source_name_(std::move(source_name)) {}
+  // `block_delete`: the controller's block delete switch (true skips `/` blocks).
+  explicit MachineState(std::string source_name, bool block_delete = false)
+      : source_name_(std::move(source_name)), block_delete_(block_delete) {}
 
   // Interprets block `block_index` of `program` (its parsed blocks and
   // words). Appends the move it makes, if any, to `moves` and anything
@@ -69,6 +74,7 @@ class MachineState {
   Move NewMove(Move::Kind kind, std::size_t block_index) const;
 
   std::string source_name_;
+  bool block_delete_ = false;
   LengthUnits units_ = LengthUnits::kMillimetre;
   Plane plane_ = Plane::kXY;
   bool absolute_ = true;

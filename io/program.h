@@ -51,6 +51,7 @@ struct Block {
     kCode,        // ordinary RS274 words and/or comments (also blank lines)
     kPercent,     // a `%` tape marker line
     kController,  // a `$` controller line (grbl `$H` ...), passed through
+    kAfterEnd,    // after the program end (M2, M30, closing `%`): not read, as in rs274
   };
   // The line exactly as written, without its terminator. It views the
   // program's text (Program::text), which every copy of the Program shares.
@@ -124,6 +125,9 @@ struct Program {
   // Units at the program's first motion (or at its end if it has none).
   LengthUnits units = LengthUnits::kMillimetre;
   bool mixed_units = false;  // both G20 and G21 are in effect at some motion
+  // The program ends with M2/M30 or a closing `%` (rs274 refuses a file
+  // without one; a missing end often means a truncated file).
+  bool has_program_end = false;
   std::vector<Move> moves;   // in program order
   // Things that are not errors but that a user should know: moves from an
   // unknown position, axes left unknown. "file:line:column: what".

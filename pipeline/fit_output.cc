@@ -5,6 +5,7 @@
 
 #include "io/dialects/g1_dialect.h"
 #include "io/dialects/number_format.h"
+#include "io/dialects/run_format.h"
 #include "pipeline/subsection_fit.h"
 
 namespace tpfit {
@@ -75,17 +76,19 @@ Status BuildRunOutput(const Program& program, std::size_t run_index, const RunFi
                       RunOutput* out) {
   *out = RunOutput();
   const G1Run& run = program.toolpath.runs[run_index];
-  // A program that switches G20/G21 prints each run in the units in force
-  // there (the dialect options carry the units at the first motion).
+  // Each run is printed in its own units, with at least the decimals of its
+  // input, so that its end is printed exactly as read (run_format.h).
   SplineDialectOptions run_dialect_storage = dialect;
-  if (run.units != dialect.format.units) {
-    run_dialect_storage.format.units = run.units;
+  run_dialect_storage.format = RunOutputFormat(program, run, dialect.format);
+  if (run_dialect_storage.format.units != dialect.format.units ||
+      run_dialect_storage.format.coordinate_decimals != dialect.format.coordinate_decimals) {
     const double chord =
         options.tolerance_mm * options.chord_share - PrintingErrorMm(run_dialect_storage.format);
     if (!(chord > 0.0)) {
-      return Status::InvalidInput("tolerance " + std::to_string(options.tolerance_mm) +
-                                  " mm is too small for the printed decimals of a run in other "
-                                  "units; use more --decimals");
+      const SourceLocation where{program.source_name, program.blocks[run.first_block].line, 1};
+      return Status::InvalidInputAt(
+          where, "tolerance " + std::to_string(options.tolerance_mm) +
+                     " mm is too small for the printed decimals of this run; use more --decimals");
     }
     run_dialect_storage.g1.chord_tolerance_mm = std::min(chord, dialect.g1.chord_tolerance_mm);
   }
@@ -100,7 +103,11 @@ Status BuildRunOutput(const Program& program, std::size_t run_index, const RunFi
     for (; i < fit.pieces.size() && (fit.pieces[i].curve.degree == 1) == polyline; ++i) {
       group.push_back({fit.pieces[i].curve, fit.pieces[i].feed_mm_per_min});
       const BSplineCurve& c = fit.pieces[i].curve;
-      if (polyline || dialect_for_run.dialect == SplineDialect::kG1) {
+      // A linuxcnc piece it cannot print as G5.2 goes out as G1 chords.
+      const bool printed_as_g1 = dialect_for_run.dialect == SplineDialect::kG1 ||
+                                 (dialect_for_run.dialect == SplineDialect::kLinuxCnc &&
+                                  !LinuxCncPrintsSpline(c, dialect_for_run.linuxcnc));
+      if (polyline || printed_as_g1) {
         out->output_geometry.push_back(
             PrintedChords(c, dialect_for_run.g1, dialect_for_run.format));
       } else {

@@ -14,6 +14,15 @@ bool LinuxCncDialectOptions::IsValid(std::string* why) const {
   return true;
 }
 
+bool LinuxCncPrintsSpline(const BSplineCurve& curve, const LinuxCncDialectOptions& options) {
+  if (curve.degree > 3) return false;
+  const double z0 = curve.control_points.front().z();
+  for (const Eigen::Vector3d& p : curve.control_points) {
+    if (std::abs(p.z() - z0) > options.planar_tolerance_mm) return false;
+  }
+  return true;
+}
+
 Status AppendLinuxCncPiece(const SplinePiece& piece, double planar_tolerance_mm,
                            const GcodeFormat& format, std::vector<std::string>* lines) {
   const BSplineCurve& curve = piece.curve;

@@ -50,6 +50,12 @@ struct LinuxCncDialectOptions {
   bool IsValid(std::string* why) const;
 };
 
+// Whether `curve` is printed as G5.2 blocks (planar within
+// `options.planar_tolerance_mm` and degree <= 3); other pieces fail or fall
+// back to G1. The certificate is computed on what is printed, so it asks
+// this too.
+bool LinuxCncPrintsSpline(const BSplineCurve& curve, const LinuxCncDialectOptions& options);
+
 // Appends one planar piece; returns InvalidInput (and appends nothing) when
 // it is not planar or its degree is above 3.
 [[nodiscard]] Status AppendLinuxCncPiece(const SplinePiece& piece, double planar_tolerance_mm,

@@ -76,16 +76,53 @@ TEST(GcodeParser, KeepsRawTextAndBothCommentKinds) {
 }
 
 TEST(GcodeParser, RecognisesPercentControllerAndBlockDeleteLines) {
-  const Program p = Parse("%\n$H\n/G1 X1\n  % \nO100 sub\n");
+  const Program p = Parse("%\n$H\n/G1 X1\nO100 sub\n  % \n");
   ASSERT_EQ(p.blocks.size(), 5u);
   EXPECT_EQ(p.blocks[0].kind, Block::Kind::kPercent);
   EXPECT_EQ(p.blocks[1].kind, Block::Kind::kController);
   EXPECT_TRUE(p.WordsOf(p.blocks[1]).empty());
   EXPECT_TRUE(p.blocks[2].block_delete);
   EXPECT_EQ(p.WordsOf(p.blocks[2]).size(), 2u);
-  EXPECT_EQ(p.blocks[3].kind, Block::Kind::kPercent);
-  EXPECT_EQ(p.WordsOf(p.blocks[4])[0].letter, 'O');
-  EXPECT_EQ(p.blocks[4].o_keyword, "sub");
+  EXPECT_EQ(p.WordsOf(p.blocks[3])[0].letter, 'O');
+  EXPECT_EQ(p.blocks[3].o_keyword, "sub");
+  EXPECT_EQ(p.blocks[4].kind, Block::Kind::kPercent);
+  EXPECT_TRUE(p.has_program_end);
+}
+
+// rs274 stops reading at M2/M30 or at the closing '%': what follows is kept
+// verbatim but not parsed, so text there is no error.
+TEST(GcodeParser, TextAfterTheProgramEndIsKeptButNotRead) {
+  for (const char* text : {"G1 X1\nM2\nthis is # not G-code [\nX2\n",
+                           "%\nG1 X1\n%\nnotes ### here\n", "G1 X1\nm30 (end)\n&&\n"}) {
+    SCOPED_TRACE(text);
+    const Program p = Parse(text);
+    EXPECT_TRUE(p.has_program_end);
+    EXPECT_EQ(p.blocks.back().kind, Block::Kind::kAfterEnd);
+    EXPECT_TRUE(p.WordsOf(p.blocks.back()).empty());
+  }
+  // A leading '%' opens the program; it is no end by itself, nor is a
+  // block-deleted M2.
+  EXPECT_FALSE(Parse("%\nG1 X1\n").has_program_end);
+  EXPECT_FALSE(Parse("G1 X1\n/M2\nG1 X2\n").has_program_end);
+  EXPECT_FALSE(Parse("G1 X1\nM3 S100\n").has_program_end);
+}
+
+TEST(GcodeParser, CrOnlyLineEndingsAreRefusedWithTheReason) {
+  Program p;
+  const Status s = ParseBlocks("G21 G90\rG0 X0 Y0\rG1 X1 F100\rM2\r", "mac.nc", &p);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
+  EXPECT_EQ(s.message().rfind("mac.nc:1:8: line endings are CR only", 0), 0u) << s.message();
+}
+
+TEST(GcodeParser, TinyNumbersAreCalledUnderflowsNotOverflows) {
+  Program p;
+  const std::string tiny = "G1 X0." + std::string(400, '0') + "1\n";
+  Status s = ParseBlocks(tiny, "t.nc", &p);
+  EXPECT_NE(s.message().find("underflows"), std::string::npos) << s.message();
+  s = ParseBlocks("G1 X1e-400\n", "t.nc", &p);
+  EXPECT_NE(s.message().find("underflows"), std::string::npos) << s.message();
+  s = ParseBlocks("G1 X1" + std::string(400, '0') + "\n", "t.nc", &p);
+  EXPECT_NE(s.message().find("overflows"), std::string::npos) << s.message();
 }
 
 TEST(GcodeParser, RemembersLineEndingsAndMissingFinalNewline) {

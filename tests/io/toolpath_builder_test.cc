@@ -70,7 +70,7 @@ TEST(ToolPathBuilder, SplitsRunsAtEverythingThatIsNotARefittableG1) {
 }
 
 TEST(ToolPathBuilder, G1FromUnknownPositionIsPassThrough) {
-  const Program p = Read("G1 X1 Y1 F100\nG1 Z0\nG1 X2\nG1 X3\n");
+  const Program p = Read("G1 X1 Y1 F100\nG1 Z0\nG1 X2\nG1 X3\nM2\n");
   ExpectCoversEveryBlockOnce(p);
   ASSERT_EQ(p.toolpath.runs.size(), 1u);
   EXPECT_EQ(p.toolpath.runs[0].first_block, 2u);  // first with a known start
