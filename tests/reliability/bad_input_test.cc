@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -55,15 +56,16 @@ const ErrorCase kErrorCases[] = {
     {"arc_inconsistent_center.nc", "arc_inconsistent_center.nc:5:1: arc start and end radii differ"},
     {"arc_missing_center.nc", "arc_missing_center.nc:5:1: arc with no centre"},
     {"two_motion_codes.nc", "two_motion_codes.nc:5:4: two G codes of the same modal group"},
+    {"empty.nc", "empty.nc: empty input (no G-code at all)"},
+    {"huge_1e308.nc", "huge_1e308.nc:5:1: 'X1000"},
 };
 
 // Geometric oddities and edge cases that must give a valid output.
 const char* const kValidCases[] = {
     "one_point_run.nc",      "duplicate_points.nc",    "zero_length_moves.nc",
     "all_identical_points.nc", "collinear_run.nc",     "reversal_180.nc",
-    "points_1e9_apart.nc",   "empty.nc",
+    "points_1e9_apart.nc",
     "comments_only.nc",      "crlf_no_final_newline.nc", "incremental_run.nc",
-    "huge_1e308.nc",
 };
 
 void ExpectCleanExit(const ChildResult& r, const std::string& what) {
@@ -273,25 +275,23 @@ TEST(BadInput, ConfigsWithWrongTypesNameTheKeyAndPlace) {
 }
 
 // G21 then G20 inside one run: each part must be printed in its own units.
-// The default 4 decimals are too coarse for the inch part at 0.01 mm (it
-// used to be printed in mm numbers under G20: 25.4 times off), so that is
-// refused; with 6 decimals the output is valid and ends where the input does.
+// The inch part gets its own decimals (4 mm decimals + 2: issue 16 item 3;
+// it used to be refused at 0.01 mm with no location), so the default fits;
+// the output is valid and ends where the input does.
 TEST(BadInput, UnitSwitchMidRunIsPrintedInEachRunsUnits) {
   const fs::path dir = testing::FreshTempDir("bad_units");
   const std::string input = (kBadDir / "units_switch_mid_run.nc").string();
-  const ChildResult coarse =
-      RunTpfit({"fit", input, "--tolerance", "0.01", "-o", (dir / "a.nc").string()},
+  const ChildResult fine =
+      RunTpfit({"fit", input, "--tolerance", "0.01", "-o", (dir / "b.nc").string()},
                kTimeoutSeconds);
-  ExpectCleanExit(coarse, "coarse");
-  EXPECT_EQ(coarse.exit_code, kExitInvalidInput) << coarse.output;
-  EXPECT_NE(coarse.output.find("too small for the printed decimals"), std::string::npos);
-  EXPECT_FALSE(fs::exists(dir / "a.nc"));
-
-  const ChildResult fine = RunTpfit(
-      {"fit", input, "--tolerance", "0.01", "--decimals", "6", "-o", (dir / "b.nc").string()},
-      kTimeoutSeconds);
   ExpectCleanExit(fine, "fine");
   ASSERT_EQ(fine.exit_code, 0) << fine.output;
+  const std::string text = testing::ReadWholeFile(dir / "b.nc");
+  const std::size_t g20 = text.find("\nG20");
+  ASSERT_NE(g20, std::string::npos);
+  // An inch coordinate with 5 or 6 decimals follows (a mm-format 4 is too coarse).
+  EXPECT_TRUE(std::regex_search(text.substr(g20), std::regex("X-?[0-9]+\\.[0-9]{5,6}")))
+      << text.substr(g20, 400);
   Program in_program, out_program;
   ASSERT_TRUE(ReadProgramFile(input, &in_program).ok());
   ASSERT_TRUE(ReadProgramFile((dir / "b.nc").string(), &out_program).ok());
