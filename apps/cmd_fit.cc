@@ -49,32 +49,44 @@ int Fail(const Status& s) {
   return s.ExitCode();
 }
 
-// The certificate as comment lines for the output's header.
-std::vector<std::string> HeaderComments(const FitReportInput& r) {
+// The certificate as comment lines for the output's header; Sinumerik
+// comments are `;` to the end of the line, the others `( )`.
+std::vector<std::string> HeaderComments(const FitReportInput& r, SplineDialect dialect) {
+  const bool semicolon = dialect == SplineDialect::kSinumerik;
+  const char* open = semicolon ? "; " : "(";
+  const char* close = semicolon ? "" : ")";
   char buf[400];
   std::snprintf(buf, sizeof(buf),
-                "(tpfit %s fit: tolerance %.6g mm, dialect %s, %zu points checked, max deviation "
-                "%.6g mm, mean %.6g mm, violations %zu)",
+                "%stpfit %s fit: tolerance %.6g mm, dialect %s, %zu points checked, max deviation "
+                "%.6g mm, mean %.6g mm, violations %zu%s",
+                open,
                 r.software_version.c_str(), r.tolerance_mm, r.dialect.c_str(),
                 r.total_check.points_checked, r.total_check.max_deviation_mm,
-                r.total_check.mean_deviation_mm, r.total_check.violations);
+                r.total_check.mean_deviation_mm, r.total_check.violations, close);
   std::vector<std::string> lines = {buf};
   if (r.total_check.violations > 0) {
-    lines.push_back("(tpfit WARNING: points outside the tolerance band, written with "
-                    "--allow-violations)");
+    lines.push_back(std::string(open) +
+                    "tpfit WARNING: points outside the tolerance band, written with "
+                    "--allow-violations" + close);
   }
   return lines;
 }
 
-// Inserts the header lines at the top, after a leading '%' line if any (a
-// '%' must stay the first line for interpreters that require it).
+// Inserts the header lines at the top, after a leading '%' line and then a
+// program number line `O1234 ...` if any (a '%' must stay the first line
+// for interpreters that require it, and Fanuc controls want the O number
+// first).
 std::string InsertHeader(const std::string& text, const std::vector<std::string>& header,
                          const std::string& eol) {
   std::size_t at = 0;
-  if (!text.empty() && text[0] == '%') {
-    const std::size_t nl = text.find('\n');
-    at = nl == std::string::npos ? text.size() : nl + 1;
-  }
+  const auto skip_line_if = [&](auto starts) {
+    if (at < text.size() && starts(text[at])) {
+      const std::size_t nl = text.find('\n', at);
+      at = nl == std::string::npos ? text.size() : nl + 1;
+    }
+  };
+  skip_line_if([](char c) { return c == '%'; });
+  skip_line_if([](char c) { return c == 'O' || c == 'o'; });
   std::string block;
   for (const std::string& h : header) block += h + eol;
   std::string out = text.substr(0, at);
@@ -198,7 +210,7 @@ int RunFit(const std::vector<std::string>& args) {
   std::string text;
   if (Status s = WriteProgramToString(program, replacements, &text); !s.ok()) return Fail(s);
   const std::string eol = program.dominant_line_ending == LineEnding::kCrLf ? "\r\n" : "\n";
-  text = InsertHeader(text, HeaderComments(report), eol);
+  text = InsertHeader(text, HeaderComments(report, dialect), eol);
   if (!FLAGS_out.empty()) {
     if (Status s = WriteFitArtifacts(program, fit, options, &report, FLAGS_out, FLAGS_figures);
         !s.ok()) {

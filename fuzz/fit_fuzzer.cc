@@ -1,5 +1,6 @@
 // libFuzzer target: the whole `tpfit fit` job on small inputs: read, fit
-// every run, build the g1 output with its tolerance certificate. The
+// every run, build the output (the dialect chosen by the input's length)
+// with its tolerance certificate. The
 // certificate is recomputed here against the output geometry; a fitted run
 // whose certificate disagrees, or whose geometry is not finite, aborts.
 
@@ -30,8 +31,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   tpfit::FitPipelineOptions options;
   options.tolerance_mm = kToleranceMm;
   options.threads = 1;
+  // The input's length picks the dialect, so every dialect's printed
+  // geometry (and its certificate) is exercised.
+  constexpr tpfit::SplineDialect kDialects[] = {
+      tpfit::SplineDialect::kG1, tpfit::SplineDialect::kLinuxCnc,
+      tpfit::SplineDialect::kSinumerik, tpfit::SplineDialect::kFanuc};
   tpfit::SplineDialectOptions dialect;
-  if (!tpfit::MakeDialectOptions(program, options, tpfit::SplineDialect::kG1, kDecimals, &dialect)
+  if (!tpfit::MakeDialectOptions(program, options, kDialects[size % 4], kDecimals, &dialect)
            .ok()) {
     return 0;
   }

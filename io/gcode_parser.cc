@@ -108,35 +108,48 @@ class LineParser {
     ++pos_;
     SkipSpaces();
     const std::size_t begin = pos_;
-    std::size_t end = begin;
-    if (end < text_.size() && (text_[end] == '+' || text_[end] == '-')) ++end;
+    // rs274 ignores spaces inside a number ("X1 0" is X10, "X 1 . 5" is
+    // X1.5): the number's characters are gathered without them.
+    std::string& src = number_chars_;
+    src.clear();
+    std::size_t raw_end = begin;
+    for (std::size_t i = begin; i < text_.size();) {
+      const char c = text_[i];
+      const bool sign_ok = src.empty() || src.back() == 'e' || src.back() == 'E';
+      const bool exponent_ok = !src.empty() && src.find_first_of("0123456789") != std::string::npos;
+      if (IsDigit(c) || c == '.' || ((c == '+' || c == '-') && sign_ok) ||
+          ((c == 'e' || c == 'E') && exponent_ok)) {
+        src.push_back(c);
+        raw_end = ++i;
+        continue;
+      }
+      if (c != ' ' && c != '\t') break;
+      std::size_t j = i;
+      while (j < text_.size() && (text_[j] == ' ' || text_[j] == '\t')) ++j;
+      if (src.empty() || j == text_.size() || !(IsDigit(text_[j]) || text_[j] == '.')) break;
+      i = j;
+    }
+    std::size_t end = 0;
+    if (end < src.size() && (src[end] == '+' || src[end] == '-')) ++end;
     const std::size_t digits_begin = end;
     bool any_digit = false;
-    while (end < text_.size() && IsDigit(text_[end])) ++end, any_digit = true;
-    if (end < text_.size() && text_[end] == '.') {
+    while (end < src.size() && IsDigit(src[end])) ++end, any_digit = true;
+    if (end < src.size() && src[end] == '.') {
       ++end;
-      while (end < text_.size() && IsDigit(text_[end])) ++end, any_digit = true;
+      while (end < src.size() && IsDigit(src[end])) ++end, any_digit = true;
     }
     // Anything glued to the number that cannot start the next word makes it
     // malformed: a second '.', an exponent, "nan"/"inf" spelled out.
-    std::size_t tail = end;
-    while (tail < text_.size() && (IsDigit(text_[tail]) || text_[tail] == '.' ||
-                                   ((text_[tail] == 'e' || text_[tail] == 'E') && tail > begin &&
-                                    any_digit) ||
-                                   ((text_[tail] == '+' || text_[tail] == '-') && tail > begin &&
-                                    (text_[tail - 1] == 'e' || text_[tail - 1] == 'E')))) {
-      ++tail;
-    }
-    const std::string_view number = text_.substr(begin, tail - begin);
+    const std::size_t tail = src.size();
+    const std::string_view number(src);
     if (!any_digit) {
-      std::string_view rest = text_.substr(digits_begin, 3);
+      std::string_view rest = text_.substr(begin + digits_begin, 3);
       std::string lowered;
       for (char ch : rest) lowered += static_cast<char>(ch | 0x20);
       if (lowered == "nan" || lowered == "inf") {
         return ErrorAt(letter_pos, std::string("number after '") + letter +
                                        "' is not finite: '" +
-                                       std::string(text_.substr(begin, digits_begin - begin + 3)) +
-                                       "'");
+                                       std::string(text_.substr(begin, digits_begin + 3)) + "'");
       }
       return ErrorAt(letter_pos, std::string("missing number after '") + letter + "'");
     }
@@ -154,21 +167,21 @@ class LineParser {
     word.letter = letter;
     word.column = static_cast<std::uint32_t>(letter_pos + 1);
     word.number_begin = static_cast<std::uint32_t>(begin);
-    if (end - begin > 0xFFFF) return ErrorAt(letter_pos, "number too long");
-    word.number_length = static_cast<std::uint16_t>(end - begin);
-    const char* first = text_.data() + begin;
+    if (raw_end - begin > 0xFFFF) return ErrorAt(letter_pos, "number too long");
+    word.number_length = static_cast<std::uint16_t>(raw_end - begin);
+    const char* first = src.data();
     if (*first == '+') ++first;  // from_chars does not take a leading '+'
-    const auto [ptr, ec] = std::from_chars(first, text_.data() + end, word.value);
+    const auto [ptr, ec] = std::from_chars(first, src.data() + end, word.value);
     if (ec == std::errc::result_out_of_range || !std::isfinite(word.value)) {
       return ErrorAt(letter_pos, "number '" + std::string(number) + "' after '" + letter +
                                      "' " + OutOfRangeText(number));
     }
-    if (ec != std::errc() || ptr != text_.data() + end) {
+    if (ec != std::errc() || ptr != src.data() + end) {
       return ErrorAt(letter_pos,
                      "malformed number '" + std::string(number) + "' after '" + letter + "'");
     }
     words_->push_back(word);
-    pos_ = end;
+    pos_ = raw_end;
     if (letter == 'O') ParseOKeyword();
     return Status::Ok();
   }
@@ -191,6 +204,7 @@ class LineParser {
   Block* block_;
   std::vector<Word>* words_;
   std::size_t pos_ = 0;
+  std::string number_chars_;  // the current number without spaces (reused)
 };
 
 }  // namespace

@@ -4,10 +4,14 @@
 // lexical form (letters, numbers, comments). Meaning is the machine state's
 // job (machine_state.h).
 //
-// Accepted: words with or without spaces (`G1X1.5Y-2`, `G1 X 1.5`), upper or
-// lower case, N and O words, `%` lines, `( )` and `;` comments, a leading
-// `/` (block delete: the block is kept and flagged), CRLF or LF, no final
-// newline, `$` controller lines (kept as Kind::kController, not parsed).
+// Accepted: words with or without spaces (`G1X1.5Y-2`, `G1 X 1.5`), spaces
+// inside a number as rs274 allows them (`X1 0` is X10, `X 1 . 5` is X1.5),
+// upper or lower case, N and O words, `%` lines, `( )` and `;` comments, a
+// leading `/` (block delete: the block is kept and flagged), CRLF or LF, no
+// final newline, `$` controller lines (kept as Kind::kController, not
+// parsed). The program ends at M2/M30 or at a `%` after other text; lines
+// after it are kept verbatim as Kind::kAfterEnd and not parsed, as rs274
+// does not read them. A file whose lines end in CR alone is refused.
 // Rejected with "file:line:column: what": a letter that is no RS274 word,
 // a letter without a number, a malformed number (`1.2.3`, exponent
 // notation), a number that is not finite or overflows (`nan`, `inf`,

@@ -107,6 +107,19 @@ TEST(GcodeParser, TextAfterTheProgramEndIsKeptButNotRead) {
   EXPECT_FALSE(Parse("G1 X1\nM3 S100\n").has_program_end);
 }
 
+// rs274 reads "X1 0" as X10 and "X 1 . 5" as X1.5.
+TEST(GcodeParser, SpacesInsideNumbersAreIgnoredAsRs274Does) {
+  const Program p = Parse("G1 X1 0 Y 1 . 5 Z- 2\tF 1 00\nO100 sub\n");
+  const WordRange w = p.WordsOf(p.blocks[0]);
+  ASSERT_EQ(w.size(), 5u);
+  EXPECT_EQ(w[1].value, 10.0);
+  EXPECT_EQ(w[2].value, 1.5);
+  EXPECT_EQ(w[3].value, -2.0);
+  EXPECT_EQ(w[4].value, 100.0);
+  EXPECT_EQ(p.blocks[0].NumberText(w[1]), "1 0");
+  EXPECT_EQ(p.blocks[1].o_keyword, "sub");
+}
+
 TEST(GcodeParser, CrOnlyLineEndingsAreRefusedWithTheReason) {
   Program p;
   const Status s = ParseBlocks("G21 G90\rG0 X0 Y0\rG1 X1 F100\rM2\r", "mac.nc", &p);

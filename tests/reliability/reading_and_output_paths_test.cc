@@ -203,6 +203,28 @@ TEST(ReadingAndOutputPaths, LinksFifosAndReadOnlyFilesAreNotReplaced) {
   fs::remove_all(dir);
 }
 
+// As a control reads the header: an O number stays the first line, and
+// Sinumerik comments are ';' (a '(' is no comment there).
+TEST(ReadingAndOutputPaths, HeaderKeepsTheProgramNumberFirstAndUsesTheDialectsComments) {
+  const fs::path dir = testing::FreshTempDir("i16_header");
+  const fs::path in = dir / "in.nc";
+  testing::WriteWholeFile(in, "O1234 (part)\n" + ArcProgram(30, 4, "M30\n"));
+  for (const char* dialect : {"fanuc", "sinumerik", "g1"}) {
+    SCOPED_TRACE(dialect);
+    const ChildResult r = RunTpfit({"fit", in.string(), "--tolerance", "0.01", "--dialect",
+                                    dialect, "-o", (dir / "out.nc").string()},
+                                   kTimeoutSeconds);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string text = testing::ReadWholeFile(dir / "out.nc");
+    EXPECT_EQ(text.rfind("O1234 (part)\n", 0), 0u) << text.substr(0, 200);
+    const std::string second = text.substr(13, text.find('\n', 13) - 13);
+    const bool semicolon = std::string(dialect) == "sinumerik";
+    EXPECT_EQ(second.rfind(semicolon ? "; tpfit " : "(tpfit ", 0), 0u) << second;
+    EXPECT_EQ(second.back() == ')', !semicolon) << second;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(ReadingAndOutputPaths, UnwritableOutputIsRefusedBeforeTheFitWithItsCause) {
   const fs::path dir = testing::FreshTempDir("i16_early");
   const fs::path in = dir / "in.nc";
