@@ -44,13 +44,12 @@ int RunInputDecimals(const Program& program, const G1Run& run) {
       }
     }
   }
-  // An axis the run does not name keeps a value read before it: found from
-  // the value itself, not by searching the text back (which could cost the
-  // whole program for every run).
-  for (const Eigen::Vector3d* p : {&run.points_mm.front(), &run.points_mm.back()}) {
-    for (int a = 0; a < 3; ++a) {
-      decimals = std::max(decimals, ExactDecimals(FromMillimetres((*p)[a], run.units)));
-    }
+  // The end may keep on an axis the run does not name a value read before
+  // it: found from the value itself, not by searching the text back (which
+  // could cost the whole program for every run). The start is not printed.
+  const Eigen::Vector3d& end = run.points_mm.back();
+  for (int a = 0; a < 3; ++a) {
+    decimals = std::max(decimals, ExactDecimals(FromMillimetres(end[a], run.units)));
   }
   return decimals;
 }

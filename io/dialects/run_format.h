@@ -10,8 +10,8 @@
 namespace tpfit {
 
 // The most digits after the point among the X/Y/Z numbers of `run`'s
-// blocks, and the fewest that print its start and end point exactly (an
-// axis the run does not name keeps a value read before the run).
+// blocks, and the fewest that print its end point exactly (an axis the run
+// does not name keeps a value read before the run).
 int RunInputDecimals(const Program& program, const G1Run& run);
 
 // `program_format` adapted to `run`: the run's units; the program's
