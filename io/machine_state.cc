@@ -108,7 +108,7 @@ Status MachineState::CollectWords(const Block& block, WordRange block_words,
   for (const Word& word : block_words) {
     if (word.letter == 'G' || word.letter == 'M') continue;
     if (const auto why =
-            CheckWordRange(word.letter, word.value, units, std::string(block.NumberText(word)))) {
+            CheckWordRange(word.letter, word.value, units, block.NumberText(word))) {
       return Fail(block, word.column, *why);
     }
   }

@@ -25,22 +25,28 @@ std::string Limit(double v) {
 }  // namespace
 
 std::optional<std::string> CheckWordRange(char letter, double value, LengthUnits units,
-                                          const std::string& text) {
-  const std::string word = std::string(1, letter) + text;
+                                          std::string_view text) {
+  // Built only for a message: this runs on every word of the program.
+  // A number may be megabytes long: the message shows its start.
+  constexpr std::size_t kShownChars = 40;
+  const auto word = [&] {
+    return std::string(1, letter) + std::string(text.substr(0, kShownChars)) +
+           (text.size() > kShownChars ? "..." : "");
+  };
   if (IsLinearLetter(letter)) {
     if (std::abs(ToMillimetres(value, units)) > kMaxLinearWordMm) {
-      return "'" + word + "' is out of range: lengths are limited to |v| <= " +
+      return "'" + word() + "' is out of range: lengths are limited to |v| <= " +
              Limit(kMaxLinearWordMm) + " mm";
     }
   } else if (letter == 'A' || letter == 'B' || letter == 'C') {
     if (std::abs(value) > kMaxRotaryWordDeg) {
-      return "'" + word + "' is out of range: angles are limited to |v| <= " +
+      return "'" + word() + "' is out of range: angles are limited to |v| <= " +
              Limit(kMaxRotaryWordDeg) + " degrees";
     }
   } else if (letter == 'F') {
-    if (value < 0.0) return "negative feed '" + word + "' (rs274 refuses it too)";
+    if (value < 0.0) return "negative feed '" + word() + "' (rs274 refuses it too)";
     if (value > kMaxFeedWord) {
-      return "'" + word + "' is out of range: feeds are limited to " + Limit(kMaxFeedWord) +
+      return "'" + word() + "' is out of range: feeds are limited to " + Limit(kMaxFeedWord) +
              " units per minute";
     }
   }

@@ -15,6 +15,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "toolpath/toolpath.h"
 
@@ -28,7 +29,7 @@ constexpr double kMaxFeedWord = 1e7;
 // nullopt when it is in range. `text` is the number as printed, for the
 // message.
 std::optional<std::string> CheckWordRange(char letter, double value, LengthUnits units,
-                                          const std::string& text);
+                                          std::string_view text);
 
 // Why M code `value` is refused, or nullopt when it is one the reader may
 // pass through.
