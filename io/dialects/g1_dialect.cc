@@ -164,7 +164,11 @@ void AppendG1Piece(const SplinePiece& piece, const G1DialectOptions& options,
                    const GcodeFormat& format, std::vector<std::string>* lines) {
   const BSplineCurve& curve = piece.curve;
   const std::vector<double> cuts = G1CutParameters(curve, options);
-  lines->reserve(lines->size() + cuts.size());
+  // Grow geometrically: an exact reserve per piece reallocates the whole
+  // line list for every piece, quadratic in a run of many short pieces (a
+  // 10^5-point collinear run fitted at 4.7k points/s).
+  const std::size_t needed = lines->size() + cuts.size();
+  if (needed > lines->capacity()) lines->reserve(std::max(needed, 2 * lines->capacity()));
   std::string line;
   int span_index = -1;
   std::unique_ptr<SpanEvaluator> span;
