@@ -252,8 +252,13 @@ Status CheckNotCrOnly(std::string_view text, const std::string& source_name) {
 
 Status ParseBlocks(std::string_view source_text, const std::string& source_name,
                    Program* program) {
+  return ParseBlocks(std::make_shared<const std::string>(source_text), source_name, program);
+}
+
+Status ParseBlocks(std::shared_ptr<const std::string> source_text, const std::string& source_name,
+                   Program* program) {
   program->source_name = source_name;
-  program->text = std::make_shared<const std::string>(source_text);
+  program->text = std::move(source_text);
   const std::string_view text(*program->text);
   program->blocks.clear();
   program->words.clear();

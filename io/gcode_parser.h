@@ -17,6 +17,7 @@
 // notation), a number that is not finite or overflows (`nan`, `inf`,
 // `1e400`), an unclosed `(` comment, parameters `#` and expressions `[ ]`.
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,6 +31,10 @@ namespace tpfit {
 // dominant_line_ending; program->source_name is set to `source_name`.
 [[nodiscard]] Status ParseBlocks(std::string_view text, const std::string& source_name,
                                  Program* program);
+
+// The same, taking the text over without a copy (a file read into memory).
+[[nodiscard]] Status ParseBlocks(std::shared_ptr<const std::string> text,
+                                 const std::string& source_name, Program* program);
 
 // Parses one line (without terminator) into `block` (raw, kind, comments),
 // appending its words to `words` (block->first_word/num_words index them).

@@ -73,24 +73,36 @@ Status InterpretBlocks(Program* program, const ReadOptions& options) {
   return Status::Ok();
 }
 
-Status ReadProgramText(std::string_view text, const std::string& source_name, Program* program,
-                       const ReadOptions& options) {
+namespace {
+
+// Both entry points: the text is owned by the program from here on.
+Status ReadOwnedText(std::shared_ptr<const std::string> text, const std::string& source_name,
+                     Program* program, const ReadOptions& options) {
   *program = Program();
   std::string why;
   if (!options.IsValid(&why)) return Status::InvalidInput("read options: " + why);
-  if (IsBlank(text)) {
+  if (IsBlank(*text)) {
     return Status::InvalidInput(source_name + ": empty input (no G-code at all)");
   }
-  Status status = ParseBlocks(text, source_name, program);
+  Status status = ParseBlocks(std::move(text), source_name, program);
   if (!status.ok()) return status;
   return InterpretBlocks(program, options);
+}
+
+}  // namespace
+
+Status ReadProgramText(std::string_view text, const std::string& source_name, Program* program,
+                       const ReadOptions& options) {
+  return ReadOwnedText(std::make_shared<const std::string>(text), source_name, program, options);
 }
 
 Status ReadProgramFile(const std::string& path, Program* program, const ReadOptions& options) {
   std::string text;
   Status status = ReadFile(path, &text, options.max_file_bytes);
   if (!status.ok()) return status;
-  return ReadProgramText(text, path, program, options);
+  // Moved, not copied: a second copy of a large file is its size again.
+  return ReadOwnedText(std::make_shared<const std::string>(std::move(text)), path, program,
+                       options);
 }
 
 Status CheckProgramEnd(const Program& program) {
