@@ -144,5 +144,17 @@ TEST(OutputSafety, ReadFileRefusesMoreThanTheLimit) {
   fs::remove_all(dir);
 }
 
+// A torn read (a file rewritten while it is read) shows as a byte count
+// that disagrees with the size the file had. /proc files report size 0 but
+// have content: the same disagreement, made deterministic.
+TEST(OutputSafety, ReadFileRefusesBytesThatDisagreeWithTheFilesSize) {
+  std::string content = "untouched";
+  const Status s = ReadFile("/proc/self/status", &content);
+  EXPECT_EQ(s.code(), StatusCode::kIoError);
+  EXPECT_NE(s.message().find("changed while being read (0 bytes before"), std::string::npos)
+      << s.message();
+  EXPECT_TRUE(content.empty());
+}
+
 }  // namespace
 }  // namespace tpfit
