@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <charconv>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -44,22 +45,9 @@ long TempOwner(const std::string& entry, const std::string& name) {
       rest.find('.', dot + 1) != std::string::npos) {
     return 0;
   }
-  return std::stol(rest.substr(0, dot));
-}
-
-// Removes temporaries of `path` left by processes that no longer exist (a
-// run killed with SIGKILL cannot remove its own).
-void RemoveStaleTemporaries(const std::string& path) {
-  const std::string name = fs::path(path).filename().string();
-  std::error_code ec;
-  for (fs::directory_iterator it(DirectoryOf(path), ec), end; !ec && it != end; it.increment(ec)) {
-    const long pid = TempOwner(it->path().filename().string(), name);
-    if (pid <= 0 || pid == ::getpid()) continue;
-    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-      std::error_code ignored;
-      fs::remove(it->path(), ignored);
-    }
-  }
+  long pid = 0;  // from_chars: a digit string too long for a pid is no error
+  const auto [ptr, ec] = std::from_chars(rest.data(), rest.data() + dot, pid);
+  return ec == std::errc() && ptr == rest.data() + dot ? pid : 0;
 }
 
 // Flushes the file's data to disk so that the rename publishes complete
@@ -94,6 +82,19 @@ std::string WriteFailureCause(const std::string& dir, int saved_errno) {
 
 }  // namespace
 
+void RemoveStaleTemporaries(const std::string& path) {
+  const std::string name = fs::path(path).filename().string();
+  std::error_code ec;
+  for (fs::directory_iterator it(DirectoryOf(path), ec), end; !ec && it != end; it.increment(ec)) {
+    const long pid = TempOwner(it->path().filename().string(), name);
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      fs::remove(it->path(), ignored);
+    }
+  }
+}
+
 Status CheckReplaceable(const std::string& path) {
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) return Status::Ok();  // nothing there yet
@@ -109,7 +110,6 @@ Status CheckReplaceable(const std::string& path) {
 
 AtomicOutputFile::AtomicOutputFile(std::string path)
     : path_(std::move(path)), temp_path_(TempPathFor(path_)) {
-  RemoveStaleTemporaries(path_);
   errno = 0;
   out_.open(temp_path_, std::ios::binary | std::ios::trunc);
   if (!out_) {

@@ -13,9 +13,9 @@ namespace tpfit {
 
 // Streams into "<path>.tmp.<pid>.<n>"; Commit() flushes, fsyncs and renames it
 // to `path`, then fsyncs the directory (a rename is atomic but not durable
-// until then). Destroying an uncommitted file removes the temporary; the
-// temporaries of processes that no longer exist (killed with SIGKILL) are
-// removed when the next file of the same name is opened. Commit refuses to
+// until then). Destroying an uncommitted file removes the temporary (one
+// left by a run killed with SIGKILL is removed by RemoveStaleTemporaries,
+// which CheckOutputTarget calls). Commit refuses to
 // replace anything but a regular file (CheckReplaceable), and failures name
 // their cause (e.g. "No space left on device").
 class AtomicOutputFile {
@@ -42,6 +42,11 @@ class AtomicOutputFile {
 // naming what it is (a symbolic link, FIFO, device node or directory), which
 // a rename would replace.
 [[nodiscard]] Status CheckReplaceable(const std::string& path);
+
+// Removes "<path>.tmp.<pid>.<n>" files whose process no longer exists (a
+// run killed with SIGKILL cannot remove its own). Not done on every open:
+// it reads the whole directory.
+void RemoveStaleTemporaries(const std::string& path);
 
 // Writes `content` to `path` atomically.
 [[nodiscard]] Status WriteFileAtomically(const std::string& path, const std::string& content);

@@ -52,6 +52,7 @@ Status CheckOutputTarget(const std::string& path, const OutputTargetOptions& opt
   }
   ::close(fd);
   ::unlink(probe.c_str());
+  RemoveStaleTemporaries(path);
   struct statvfs fs_info {};
   if (::statvfs(dir.c_str(), &fs_info) == 0 && fs_info.f_bavail == 0) {
     return Status::IoError("cannot write '" + path + "': " + std::strerror(ENOSPC));

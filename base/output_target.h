@@ -23,7 +23,8 @@ bool SameFile(const std::string& a, const std::string& b);
 // Ok when `path` may be written as an output: it is absent or a regular file
 // (CheckReplaceable), writable or options.force, and its directory exists,
 // takes a new file (probed by creating and removing one) and is not on a
-// full file system. The IoError names the path and the cause.
+// full file system. The IoError names the path and the cause. Removes the
+// stale temporaries of `path` (RemoveStaleTemporaries) on the way.
 [[nodiscard]] Status CheckOutputTarget(const std::string& path,
                                        const OutputTargetOptions& options);
 

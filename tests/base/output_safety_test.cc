@@ -48,12 +48,15 @@ TEST(OutputSafety, TemporariesOfDeadProcessesAreRemovedOthersKept) {
   const fs::path live = dir / ("out.nc.tmp." + std::to_string(::getppid()) + ".3");
   const fs::path other_name = dir / "other.nc.tmp.1.0";
   const fs::path not_ours = dir / "out.nc.tmp.notes";
-  for (const fs::path& p : {stale, live, other_name, not_ours}) std::ofstream(p) << "x";
+  const fs::path no_pid = dir / "out.nc.tmp.99999999999999999999999.0";
+  for (const fs::path& p : {stale, live, other_name, not_ours, no_pid}) std::ofstream(p) << "x";
+  ASSERT_TRUE(CheckOutputTarget(out.string(), OutputTargetOptions()).ok());
   ASSERT_TRUE(WriteFileAtomically(out.string(), "new").ok());
   EXPECT_FALSE(fs::exists(stale));
   EXPECT_TRUE(fs::exists(live));
   EXPECT_TRUE(fs::exists(other_name));
   EXPECT_TRUE(fs::exists(not_ours));
+  EXPECT_TRUE(fs::exists(no_pid));
   EXPECT_EQ(Slurp(out), "new");
   fs::remove_all(dir);
 }
