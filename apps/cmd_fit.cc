@@ -12,6 +12,7 @@
 #include "apps/common_flags.h"
 #include "apps/fit_artifacts.h"
 #include "base/atomic_file.h"
+#include "base/output_target.h"
 #include "evaluation/tolerance_estimate.h"
 #include "experiments/fit_option_table.h"
 #include "io/gcode_reader.h"
@@ -29,6 +30,13 @@ DEFINE_bool(allow_violations, false,
 DEFINE_string(set, "", "fit/compare/sweep: option overrides key=value,key=value (see README)");
 DEFINE_double(mu, -1.0, "fit: smoothing weight mu in [0,1]; -1 keeps the default (0.8)");
 DEFINE_int32(min_run_moves, 3, "fit: G1 runs with fewer moves pass through unchanged");
+DEFINE_bool(strict, false,
+            "fit: refuse an input without a program end (M2, M30 or a closing %), which may "
+            "be truncated; without it that is a note");
+DEFINE_bool(force, false, "fit: replace a read-only -o file");
+DEFINE_bool(block_delete, false,
+            "fit: the controller's block delete switch: true skips '/' blocks (rs274 -b), "
+            "false executes them; the fit is certified under this assumption");
 DEFINE_bool(estimate_tolerance, false,
             "fit: print the CAM chordal tolerance estimated from the G01 points and the "
             "suggested fit tolerance (half of it), then exit without fitting");
@@ -41,35 +49,46 @@ int Fail(const Status& s) {
   return s.ExitCode();
 }
 
-// The certificate as comment lines for the output's header.
-std::vector<std::string> HeaderComments(const FitReportInput& r) {
+// The certificate as comment lines for the output's header; Sinumerik
+// comments are `;` to the end of the line, the others `( )`.
+std::vector<std::string> HeaderComments(const FitReportInput& r, SplineDialect dialect) {
+  const bool semicolon = dialect == SplineDialect::kSinumerik;
+  const char* open = semicolon ? "; " : "(";
+  const char* close = semicolon ? "" : ")";
   char buf[600];
   std::snprintf(buf, sizeof(buf),
-                "(tpfit %s fit: tolerance %.6g mm both ways, dialect %s, %zu points checked, max "
+                "%stpfit %s fit: tolerance %.6g mm both ways, dialect %s, %zu points checked, max "
                 "deviation %.6g mm, mean %.6g mm, violations %zu; output path to input polyline: "
-                "%zu curves checked, max %.6g mm, violations %zu)",
-                r.software_version.c_str(), r.tolerance_mm, r.dialect.c_str(),
+                "%zu curves checked, max %.6g mm, violations %zu%s",
+                open, r.software_version.c_str(), r.tolerance_mm, r.dialect.c_str(),
                 r.total_check.points_checked, r.total_check.max_deviation_mm,
                 r.total_check.mean_deviation_mm, r.total_check.violations,
                 r.total_check.curves_checked, r.total_check.path_max_deviation_mm,
-                r.total_check.path_violations);
+                r.total_check.path_violations, close);
   std::vector<std::string> lines = {buf};
   if (!r.total_check.passed()) {
-    lines.push_back("(tpfit WARNING: output outside the tolerance band, written with "
-                    "--allow-violations)");
+    lines.push_back(std::string(open) +
+                    "tpfit WARNING: output outside the tolerance band, written with "
+                    "--allow-violations" + close);
   }
   return lines;
 }
 
-// Inserts the header lines at the top, after a leading '%' line if any (a
-// '%' must stay the first line for interpreters that require it).
+// Inserts the header lines at the top, after a leading '%' line and then a
+// program number line `O1234 ...` if any (a '%' must stay the first line
+// for interpreters that require it, and Fanuc controls want the O number
+// first).
 std::string InsertHeader(const std::string& text, const std::vector<std::string>& header,
                          const std::string& eol) {
   std::size_t at = 0;
-  if (!text.empty() && text[0] == '%') {
-    const std::size_t nl = text.find('\n');
-    at = nl == std::string::npos ? text.size() : nl + 1;
-  }
+  const auto skip_line_if = [&](auto starts) {
+    if (at < text.size() && starts(text[at])) {
+      const std::size_t nl = text.find('\n', at);
+      at = nl == std::string::npos ? text.size() : nl + 1;
+    }
+  };
+  skip_line_if([](char c) { return c == '%'; });
+  skip_line_if([](char c) { return c == 'O' || c == 'o'; });
   std::string block;
   for (const std::string& h : header) block += h + eol;
   std::string out = text.substr(0, at);
@@ -83,8 +102,13 @@ int RunFit(const std::vector<std::string>& args) {
     return UsageError("fit", "missing -o OUT (the fitted G-code file)");
   }
   const std::string input = args[0];
-  if (!FLAGS_o.empty() && std::filesystem::absolute(FLAGS_o) == std::filesystem::absolute(input)) {
+  if (!FLAGS_o.empty() && SameFile(FLAGS_o, input)) {
     return UsageError("fit", "-o must not be the input file");
+  }
+  if (!FLAGS_o.empty()) {  // before the work, not after it
+    OutputTargetOptions target;
+    target.force = FLAGS_force;
+    if (Status s = CheckOutputTarget(FLAGS_o, target); !s.ok()) return Fail(s);
   }
 
   FitPipelineOptions options;
@@ -102,7 +126,12 @@ int RunFit(const std::vector<std::string>& args) {
   if (Status s = ParseSplineDialect(FLAGS_dialect, &dialect); !s.ok()) return Fail(s);
 
   Program program;
-  if (Status s = ReadProgramFile(input, &program); !s.ok()) return Fail(s);
+  ReadOptions read_options;
+  read_options.block_delete = FLAGS_block_delete;
+  if (Status s = ReadProgramFile(input, &program, read_options); !s.ok()) return Fail(s);
+  if (FLAGS_strict) {
+    if (Status s = CheckProgramEnd(program); !s.ok()) return Fail(s);
+  }
   for (const std::string& note : program.notes) std::cerr << "note: " << note << "\n";
   if (FLAGS_estimate_tolerance) {
     const ToleranceEstimate e = EstimateToleranceFromG01(program.toolpath);
@@ -206,7 +235,7 @@ int RunFit(const std::vector<std::string>& args) {
   std::string text;
   if (Status s = WriteProgramToString(program, replacements, &text); !s.ok()) return Fail(s);
   const std::string eol = program.dominant_line_ending == LineEnding::kCrLf ? "\r\n" : "\n";
-  text = InsertHeader(text, HeaderComments(report), eol);
+  text = InsertHeader(text, HeaderComments(report, dialect), eol);
   if (!FLAGS_out.empty()) {
     if (Status s = WriteFitArtifacts(program, fit, options, &report, FLAGS_out, FLAGS_figures);
         !s.ok()) {

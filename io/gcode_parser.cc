@@ -23,6 +23,22 @@ inline bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 inline char ToUpper(char c) { return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 32) : c; }
 inline bool IsAlpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 
+// Whether an out-of-range number is too small (an underflow) rather than
+// too large: a negative exponent, or no non-zero digit before the point.
+bool IsUnderflow(std::string_view number) {
+  const std::size_t e = number.find_first_of("eE");
+  if (e != std::string_view::npos) return number.substr(e + 1).find('-') != std::string_view::npos;
+  for (const char c : number.substr(0, number.find('.'))) {
+    if (c >= '1' && c <= '9') return false;
+  }
+  return true;
+}
+
+std::string OutOfRangeText(std::string_view number) {
+  return IsUnderflow(number) ? "underflows (too small for a double)"
+                             : "overflows (out of range for a double)";
+}
+
 class LineParser {
  public:
   LineParser(std::string_view text, const std::string& source_name, int line, Block* block,
@@ -92,35 +108,48 @@ class LineParser {
     ++pos_;
     SkipSpaces();
     const std::size_t begin = pos_;
-    std::size_t end = begin;
-    if (end < text_.size() && (text_[end] == '+' || text_[end] == '-')) ++end;
+    // rs274 ignores spaces inside a number ("X1 0" is X10, "X 1 . 5" is
+    // X1.5): the number's characters are gathered without them.
+    std::string& src = number_chars_;
+    src.clear();
+    std::size_t raw_end = begin;
+    for (std::size_t i = begin; i < text_.size();) {
+      const char c = text_[i];
+      const bool sign_ok = src.empty() || src.back() == 'e' || src.back() == 'E';
+      const bool exponent_ok = !src.empty() && src.find_first_of("0123456789") != std::string::npos;
+      if (IsDigit(c) || c == '.' || ((c == '+' || c == '-') && sign_ok) ||
+          ((c == 'e' || c == 'E') && exponent_ok)) {
+        src.push_back(c);
+        raw_end = ++i;
+        continue;
+      }
+      if (c != ' ' && c != '\t') break;
+      std::size_t j = i;
+      while (j < text_.size() && (text_[j] == ' ' || text_[j] == '\t')) ++j;
+      if (src.empty() || j == text_.size() || !(IsDigit(text_[j]) || text_[j] == '.')) break;
+      i = j;
+    }
+    std::size_t end = 0;
+    if (end < src.size() && (src[end] == '+' || src[end] == '-')) ++end;
     const std::size_t digits_begin = end;
     bool any_digit = false;
-    while (end < text_.size() && IsDigit(text_[end])) ++end, any_digit = true;
-    if (end < text_.size() && text_[end] == '.') {
+    while (end < src.size() && IsDigit(src[end])) ++end, any_digit = true;
+    if (end < src.size() && src[end] == '.') {
       ++end;
-      while (end < text_.size() && IsDigit(text_[end])) ++end, any_digit = true;
+      while (end < src.size() && IsDigit(src[end])) ++end, any_digit = true;
     }
     // Anything glued to the number that cannot start the next word makes it
     // malformed: a second '.', an exponent, "nan"/"inf" spelled out.
-    std::size_t tail = end;
-    while (tail < text_.size() && (IsDigit(text_[tail]) || text_[tail] == '.' ||
-                                   ((text_[tail] == 'e' || text_[tail] == 'E') && tail > begin &&
-                                    any_digit) ||
-                                   ((text_[tail] == '+' || text_[tail] == '-') && tail > begin &&
-                                    (text_[tail - 1] == 'e' || text_[tail - 1] == 'E')))) {
-      ++tail;
-    }
-    const std::string_view number = text_.substr(begin, tail - begin);
+    const std::size_t tail = src.size();
+    const std::string_view number(src);
     if (!any_digit) {
-      std::string_view rest = text_.substr(digits_begin, 3);
+      std::string_view rest = text_.substr(begin + digits_begin, 3);
       std::string lowered;
       for (char ch : rest) lowered += static_cast<char>(ch | 0x20);
       if (lowered == "nan" || lowered == "inf") {
         return ErrorAt(letter_pos, std::string("number after '") + letter +
                                        "' is not finite: '" +
-                                       std::string(text_.substr(begin, digits_begin - begin + 3)) +
-                                       "'");
+                                       std::string(text_.substr(begin, digits_begin + 3)) + "'");
       }
       return ErrorAt(letter_pos, std::string("missing number after '") + letter + "'");
     }
@@ -129,7 +158,7 @@ class LineParser {
       const auto [ptr, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
       if (ec == std::errc::result_out_of_range && ptr == number.data() + number.size()) {
         return ErrorAt(letter_pos, "number '" + std::string(number) + "' after '" + letter +
-                                       "' overflows (out of range for a double)");
+                                       "' " + OutOfRangeText(number));
       }
       return ErrorAt(letter_pos,
                      "malformed number '" + std::string(number) + "' after '" + letter + "'");
@@ -138,21 +167,21 @@ class LineParser {
     word.letter = letter;
     word.column = static_cast<std::uint32_t>(letter_pos + 1);
     word.number_begin = static_cast<std::uint32_t>(begin);
-    if (end - begin > 0xFFFF) return ErrorAt(letter_pos, "number too long");
-    word.number_length = static_cast<std::uint16_t>(end - begin);
-    const char* first = text_.data() + begin;
+    if (raw_end - begin > 0xFFFF) return ErrorAt(letter_pos, "number too long");
+    word.number_length = static_cast<std::uint16_t>(raw_end - begin);
+    const char* first = src.data();
     if (*first == '+') ++first;  // from_chars does not take a leading '+'
-    const auto [ptr, ec] = std::from_chars(first, text_.data() + end, word.value);
+    const auto [ptr, ec] = std::from_chars(first, src.data() + end, word.value);
     if (ec == std::errc::result_out_of_range || !std::isfinite(word.value)) {
       return ErrorAt(letter_pos, "number '" + std::string(number) + "' after '" + letter +
-                                     "' overflows (out of range for a double)");
+                                     "' " + OutOfRangeText(number));
     }
-    if (ec != std::errc() || ptr != text_.data() + end) {
+    if (ec != std::errc() || ptr != src.data() + end) {
       return ErrorAt(letter_pos,
                      "malformed number '" + std::string(number) + "' after '" + letter + "'");
     }
     words_->push_back(word);
-    pos_ = end;
+    pos_ = raw_end;
     if (letter == 'O') ParseOKeyword();
     return Status::Ok();
   }
@@ -175,6 +204,7 @@ class LineParser {
   Block* block_;
   std::vector<Word>* words_;
   std::size_t pos_ = 0;
+  std::string number_chars_;  // the current number without spaces (reused)
 };
 
 }  // namespace
@@ -193,13 +223,47 @@ Status ParseLine(std::string_view line_text, const std::string& source_name, int
   return status;
 }
 
+namespace {
+
+// M2 or M30 in a block that is always executed.
+bool EndsProgram(const Block& block, const std::vector<Word>& words) {
+  if (block.kind != Block::Kind::kCode || block.block_delete) return false;
+  for (std::uint32_t i = block.first_word; i < block.first_word + block.num_words; ++i) {
+    if (words[i].letter == 'M' && (words[i].value == 2.0 || words[i].value == 30.0)) return true;
+  }
+  return false;
+}
+
+// Old Mac files end lines with CR alone; read as one line, their first
+// error would name a word far from its real place.
+Status CheckNotCrOnly(std::string_view text, const std::string& source_name) {
+  if (std::memchr(text.data(), '\n', text.size()) != nullptr) return Status::Ok();
+  const std::size_t cr = text.find('\r');
+  if (cr == std::string_view::npos || text.find_first_not_of(" \t\r", cr) == std::string_view::npos) {
+    return Status::Ok();
+  }
+  return Status::InvalidInputAt(
+      SourceLocation{source_name, 1, static_cast<int>(cr) + 1},
+      "line endings are CR only (old Mac text): rs274 and tpfit would read the whole file as "
+      "one line; convert them first, e.g. tr '\\r' '\\n'");
+}
+
+}  // namespace
+
 Status ParseBlocks(std::string_view source_text, const std::string& source_name,
                    Program* program) {
+  return ParseBlocks(std::make_shared<const std::string>(source_text), source_name, program);
+}
+
+Status ParseBlocks(std::shared_ptr<const std::string> source_text, const std::string& source_name,
+                   Program* program) {
   program->source_name = source_name;
-  program->text = std::make_shared<const std::string>(source_text);
+  program->text = std::move(source_text);
   const std::string_view text(*program->text);
   program->blocks.clear();
   program->words.clear();
+  program->has_program_end = false;
+  if (Status s = CheckNotCrOnly(text, source_name); !s.ok()) return s;
   // One block per line: count them first so the block list is allocated once.
   std::size_t num_lines = 1;
   for (const char* p = text.data(); (p = static_cast<const char*>(std::memchr(
@@ -214,6 +278,7 @@ Status ParseBlocks(std::string_view source_text, const std::string& source_name,
   std::size_t num_crlf = 0;
   std::size_t pos = 0;
   int line = 0;
+  bool seen_content = false;  // a non-blank line before this one
   while (pos < text.size()) {
     ++line;
     const void* found = std::memchr(text.data() + pos, '\n', text.size() - pos);
@@ -228,10 +293,24 @@ Status ParseBlocks(std::string_view source_text, const std::string& source_name,
     if (ending == LineEnding::kCrLf) ++num_crlf;
     Block& block = program->blocks.emplace_back();
     block.ending = ending;
-    Status status =
-        ParseLine(text.substr(pos, end - pos), source_name, line, &block, &program->words);
-    if (!status.ok()) return status;
+    const std::string_view line_text = text.substr(pos, end - pos);
     pos = next;
+    if (program->has_program_end) {  // kept verbatim, not read (as rs274 does)
+      block.raw = line_text;
+      block.line = line;
+      block.kind = Block::Kind::kAfterEnd;
+      block.first_word = static_cast<std::uint32_t>(program->words.size());
+      continue;
+    }
+    Status status = ParseLine(line_text, source_name, line, &block, &program->words);
+    if (!status.ok()) return status;
+    // A `%` after anything else closes the program; the first one opens it.
+    if (block.kind == Block::Kind::kPercent) {
+      program->has_program_end = seen_content;
+    } else if (EndsProgram(block, program->words)) {
+      program->has_program_end = true;
+    }
+    if (line_text.find_first_not_of(" \t\r") != std::string_view::npos) seen_content = true;
   }
   program->dominant_line_ending = num_crlf > num_lf ? LineEnding::kCrLf : LineEnding::kLf;
   return Status::Ok();
