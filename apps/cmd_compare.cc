@@ -10,6 +10,7 @@
 
 #include "apps/command_registry.h"
 #include "apps/common_flags.h"
+#include "apps/option_flags.h"
 #include "base/atomic_file.h"
 #include "base/plot_runner.h"
 #include "evaluation/evaluation_writer.h"
@@ -22,16 +23,15 @@ DEFINE_string(methods, "ceres,occ-bsc,occ-var,occ-p2b",
               "compare: comma-separated C2-stage fitters to compare");
 DEFINE_int32(repeats, 3, "compare: fit repeats per method; the table gives the median time");
 DEFINE_int32(max_runs, 0, "compare: compare only the first N G1 runs of the file (0: all)");
-DECLARE_string(set);
+DECLARE_string(set);  // apps/option_flags.cc
 DECLARE_int32(min_run_moves);
 
 namespace tpfit::apps {
 namespace {
 
-int Fail(const Status& s) {
-  std::cerr << "tpfit compare: " << s.message() << "\n";
-  return s.ExitCode();
-}
+constexpr const char* kVerb = "compare";
+
+int Fail(const Status& s) { return apps::Fail(kVerb, s); }
 
 std::vector<std::string> SplitCommas(const std::string& text) {
   std::vector<std::string> parts;
@@ -42,10 +42,12 @@ std::vector<std::string> SplitCommas(const std::string& text) {
   return parts;
 }
 
-std::string CommandLine(const std::string& input) {
+std::string CommandLine(const std::string& input, double tolerance_mm) {
   std::ostringstream c;
-  c << "tpfit compare " << input << " --tolerance " << FLAGS_tolerance << " --methods "
-    << FLAGS_methods << " --repeats " << FLAGS_repeats;
+  c << "tpfit compare " << input;
+  // The tolerance once: as --tolerance unless --set gives it.
+  if (FLAGS_set.find("tolerance_mm=") == std::string::npos) c << " --tolerance " << tolerance_mm;
+  c << " --methods " << FLAGS_methods << " --repeats " << FLAGS_repeats;
   if (FLAGS_max_runs > 0) c << " --max_runs " << FLAGS_max_runs;
   if (!FLAGS_set.empty()) c << " --set " << FLAGS_set;
   return c.str();
@@ -71,26 +73,20 @@ Status WriteOutputs(const ComparisonResult& result, const std::string& markdown,
 }
 
 int RunCompare(const std::vector<std::string>& args) {
-  if (args.size() != 1) return UsageError("compare", "expected exactly one input FILE");
+  if (args.size() != 1) return UsageError(kVerb, "expected exactly one input FILE");
   const std::string input = args[0];
-  if (!(FLAGS_tolerance > 0.0) || !std::isfinite(FLAGS_tolerance)) {
-    return Fail(Status::InvalidInput("--tolerance must be a positive number of mm, got " +
-                                     std::to_string(FLAGS_tolerance)));
-  }
   FitPipelineOptions options;
-  OptionMap overrides;
-  if (Status s = ParseOptionAssignments(FLAGS_set, &overrides); !s.ok()) return Fail(s);
-  overrides["tolerance_mm"] = FLAGS_tolerance;
-  if (Status s = ApplyFitOptions(overrides, &options); !s.ok()) return Fail(s);
-  options.threads = FLAGS_threads;
+  if (Status s = FitOptionsFromFlags(FitFlagSpellings(), &options); !s.ok()) {
+    return UsageError(kVerb, s.message());
+  }
   CompareOptions compare;
   compare.repeats = FLAGS_repeats;
   compare.max_runs = FLAGS_max_runs > 0 ? static_cast<std::size_t>(FLAGS_max_runs) : 0;
   compare.min_run_moves = FLAGS_min_run_moves;
-  if (std::string why; !compare.IsValid(&why)) return Fail(Status::InvalidInput(why));
+  if (std::string why; !compare.IsValid(&why)) return UsageError(kVerb, "--" + why);
   std::vector<CompareMethod> methods;
   if (Status s = MakeCompareMethods(SplitCommas(FLAGS_methods), options, &methods); !s.ok()) {
-    return Fail(s);
+    return UsageError(kVerb, s.message());
   }
 
   Program program;
@@ -102,7 +98,8 @@ int RunCompare(const std::vector<std::string>& args) {
   if (Status s = RunComparison(program, options, compare, methods, &result); !s.ok()) {
     return Fail(s);
   }
-  const std::string markdown = ComparisonMarkdown(result, options.tolerance_mm, CommandLine(input));
+  const std::string markdown =
+      ComparisonMarkdown(result, options.tolerance_mm, CommandLine(input, options.tolerance_mm));
   if (FLAGS_out.empty()) {
     std::cout << markdown;
     return 0;

@@ -31,10 +31,7 @@ constexpr const char* kVerb = "eval";
 
 double LimitOrInfinity(double value) { return value == 0.0 ? HUGE_VAL : value; }
 
-int Fail(const Status& s) {
-  std::cerr << "tpfit eval: " << s.message() << "\n";
-  return s.ExitCode();
-}
+int Fail(const Status& s) { return apps::Fail(kVerb, s); }
 
 int RunEval(const std::vector<std::string>& positional) {
   if (positional.size() != 1) return UsageError(kVerb, "expected one G-code FILE");

@@ -11,6 +11,7 @@
 #include "apps/command_registry.h"
 #include "apps/common_flags.h"
 #include "apps/fit_artifacts.h"
+#include "apps/option_flags.h"
 #include "base/atomic_file.h"
 #include "evaluation/tolerance_estimate.h"
 #include "experiments/fit_option_table.h"
@@ -26,8 +27,6 @@ DEFINE_string(dialect, "g1", "fit: output dialect: g1 | sinumerik | fanuc | linu
 DEFINE_int32(decimals, -1, "fit: coordinate decimals; -1: 4 for mm programs, 6 for inch");
 DEFINE_bool(allow_violations, false,
             "fit: write the output even when points lie outside the tolerance (marked)");
-DEFINE_string(set, "", "fit/compare/sweep: option overrides key=value,key=value (see README)");
-DEFINE_double(mu, -1.0, "fit: smoothing weight mu in [0,1]; -1 keeps the default (0.8)");
 DEFINE_int32(min_run_moves, 3, "fit: G1 runs with fewer moves pass through unchanged");
 DEFINE_bool(estimate_tolerance, false,
             "fit: print the CAM chordal tolerance estimated from the G01 points and the "
@@ -36,10 +35,9 @@ DEFINE_bool(estimate_tolerance, false,
 namespace tpfit::apps {
 namespace {
 
-int Fail(const Status& s) {
-  std::cerr << "tpfit fit: " << s.message() << "\n";
-  return s.ExitCode();
-}
+constexpr const char* kVerb = "fit";
+
+int Fail(const Status& s) { return apps::Fail(kVerb, s); }
 
 // The certificate as comment lines for the output's header.
 std::vector<std::string> HeaderComments(const FitReportInput& r) {
@@ -75,28 +73,26 @@ std::string InsertHeader(const std::string& text, const std::vector<std::string>
 }
 
 int RunFit(const std::vector<std::string>& args) {
-  if (args.size() != 1) return UsageError("fit", "expected exactly one input FILE");
+  if (args.size() != 1) return UsageError(kVerb, "expected exactly one input FILE");
   if (FLAGS_o.empty() && !FLAGS_estimate_tolerance) {
-    return UsageError("fit", "missing -o OUT (the fitted G-code file)");
+    return UsageError(kVerb, "missing -o OUT (the fitted G-code file)");
   }
   const std::string input = args[0];
   if (!FLAGS_o.empty() && std::filesystem::absolute(FLAGS_o) == std::filesystem::absolute(input)) {
-    return UsageError("fit", "-o must not be the input file");
+    return UsageError(kVerb, "-o must not be the input file");
   }
 
   FitPipelineOptions options;
-  OptionMap overrides;
-  if (Status s = ParseOptionAssignments(FLAGS_set, &overrides); !s.ok()) return Fail(s);
-  if (!(FLAGS_tolerance > 0.0) || !std::isfinite(FLAGS_tolerance)) {
-    return Fail(Status::InvalidInput("--tolerance must be a positive number of mm, got " +
-                                     std::to_string(FLAGS_tolerance)));
+  if (Status s = FitOptionsFromFlags(FitFlagSpellings(), &options); !s.ok()) {
+    return UsageError(kVerb, s.message());
   }
-  overrides["tolerance_mm"] = FLAGS_tolerance;
-  if (FLAGS_mu >= 0.0) overrides["smoothing.mu"] = FLAGS_mu;
-  if (Status s = ApplyFitOptions(overrides, &options); !s.ok()) return Fail(s);
-  options.threads = FLAGS_threads;
+  WindowedFitOptions windowed;
+  windowed.min_run_moves = FLAGS_min_run_moves;
+  if (std::string why; !windowed.IsValid(&why)) return UsageError(kVerb, "--" + why);
   SplineDialect dialect;
-  if (Status s = ParseSplineDialect(FLAGS_dialect, &dialect); !s.ok()) return Fail(s);
+  if (Status s = ParseSplineDialect(FLAGS_dialect, &dialect); !s.ok()) {
+    return UsageError(kVerb, s.message());
+  }
 
   Program program;
   if (Status s = ReadProgramFile(input, &program); !s.ok()) return Fail(s);
@@ -124,8 +120,6 @@ int RunFit(const std::vector<std::string>& args) {
   // written, so the program is fitted in bounded windows of runs (the fit's
   // memory stays bounded; the Program itself is read whole); the report and
   // the evaluation need every run's pieces, so --out uses one window.
-  WindowedFitOptions windowed;
-  windowed.min_run_moves = FLAGS_min_run_moves;
   windowed.keep_run_fits = !FLAGS_out.empty();
   if (windowed.keep_run_fits) windowed.window_points = 0;
   WindowedFitResult windows;

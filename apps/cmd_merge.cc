@@ -16,10 +16,7 @@
 namespace tpfit::apps {
 namespace {
 
-int Fail(const Status& s) {
-  std::cerr << "tpfit merge: " << s.message() << "\n";
-  return s.ExitCode();
-}
+int Fail(const Status& s) { return apps::Fail("merge", s); }
 
 // Whether the merged folder's sweep.json names any figure.
 bool HasFigures(const std::string& out) {

@@ -6,9 +6,9 @@
 // statistics), and the figures DIR/preprocess_path.{png,svg} and
 // DIR/preprocess_mu.{png,svg} (scripts/plot_preprocess.py).
 
-#include <cstdarg>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -16,59 +16,44 @@
 
 #include "apps/command_registry.h"
 #include "apps/common_flags.h"
+#include "apps/option_flags.h"
 #include "base/atomic_file.h"
 #include "base/json_writer.h"
 #include "base/plot_runner.h"
+#include "experiments/fit_option_table.h"
 #include "io/gcode_reader.h"
 #include "pipeline/preprocess.h"
 #include "solvers/smoothing_problem.h"
 
-DECLARE_double(mu);  // defined by cmd_fit.cc: -1 keeps the default (0.8)
 DEFINE_string(smoothing_method, "exact",
-              "preprocess: smoothing solver: exact | augmented_lagrangian | penalty");
-DEFINE_string(smoothing_form, "convex", "preprocess: objective form: convex | literal");
-DEFINE_bool(smoothing, true, "preprocess: smooth the subsections");
-DEFINE_int32(subsection_min_points, tpfit::SubsectionOptions().min_points, "preprocess: least points of a cut subsection");
-DEFINE_int32(subsection_max_points, tpfit::SubsectionOptions().max_points, "preprocess: most points of a subsection");
-DEFINE_double(hbp_merge_mm, tpfit::HbpOptions().merge_distance_mm, "preprocess: point-reduction merge distance, mm");
-DEFINE_double(hbp_collinear_mm, tpfit::HbpOptions().collinear_tolerance_mm, "preprocess: collinearity tolerance, mm");
-DEFINE_double(hbp_long_line_mm, tpfit::HbpOptions().long_line_mm, "preprocess: least length of a long line (isLongDis), mm");
-DEFINE_double(hbp_abs_angle_deg, tpfit::HbpOptions().abs_angle_rad * 180.0 / M_PI, "preprocess: isAbsHBP turning angle, degrees");
-DEFINE_double(hbp_parallel_angle_deg, tpfit::HbpOptions().parallel_angle_rad * 180.0 / M_PI, "preprocess: isParallel turning angle, degrees");
-DEFINE_double(hbp_uneven_ratio, tpfit::HbpOptions().uneven_ratio, "preprocess: isUneven segment length ratio");
+              "preprocess: spelling of --set preprocess.smoothing.method");
+DEFINE_string(smoothing_form, "convex", "preprocess: spelling of --set preprocess.smoothing.form");
+DEFINE_bool(smoothing, true, "preprocess: spelling of --set preprocess.smoothing.enabled");
+DEFINE_int32(subsection_min_points, 10,
+             "preprocess: spelling of --set preprocess.subsections.min_points");
+DEFINE_int32(subsection_max_points, 30,
+             "preprocess: spelling of --set preprocess.subsections.max_points");
 DEFINE_string(figure_mus, "0,0.2,0.5,0.8,0.95,1", "preprocess: mu values of the mu figure");
 
 namespace tpfit::apps {
 namespace {
 
 constexpr const char* kVerb = "preprocess";
-constexpr double kDegToRad = M_PI / 180.0;
 
-int Fail(const Status& s) {
-  std::cerr << "tpfit preprocess: " << s.message() << "\n";
-  return s.ExitCode();
-}
+int Fail(const Status& s) { return apps::Fail(kVerb, s); }
 
-bool FillOptions(PreprocessOptions* o, std::string* why) {
-  o->hbp.merge_distance_mm = FLAGS_hbp_merge_mm;
-  o->hbp.collinear_tolerance_mm = FLAGS_hbp_collinear_mm;
-  o->hbp.long_line_mm = FLAGS_hbp_long_line_mm;
-  o->hbp.abs_angle_rad = FLAGS_hbp_abs_angle_deg * kDegToRad;
-  o->hbp.parallel_angle_rad = FLAGS_hbp_parallel_angle_deg * kDegToRad;
-  o->hbp.uneven_ratio = FLAGS_hbp_uneven_ratio;
-  o->subsections.min_points = FLAGS_subsection_min_points;
-  o->subsections.max_points = FLAGS_subsection_max_points;
-  o->smoothing.enabled = FLAGS_smoothing;
-  if (FLAGS_mu != -1.0) o->smoothing.mu = FLAGS_mu;
-  if (!ParseSmoothingMethod(FLAGS_smoothing_method, &o->smoothing.method)) {
-    *why = "unknown --smoothing_method " + FLAGS_smoothing_method;
-    return false;
-  }
-  if (!ParseSmoothingForm(FLAGS_smoothing_form, &o->smoothing.form)) {
-    *why = "unknown --smoothing_form " + FLAGS_smoothing_form;
-    return false;
-  }
-  return o->IsValid(why);
+// The registry keys this verb's flags spell (apps/option_flags.h); the
+// rest is --set, e.g. --set preprocess.hbp.abs_angle_rad=0.05.
+const std::vector<FlagSpelling>& PreprocessFlagSpellings() {
+  static const std::vector<FlagSpelling> spellings = {
+      {"mu", "preprocess.smoothing.mu"},
+      {"smoothing_method", "preprocess.smoothing.method"},
+      {"smoothing_form", "preprocess.smoothing.form"},
+      {"smoothing", "preprocess.smoothing.enabled"},
+      {"subsection_min_points", "preprocess.subsections.min_points"},
+      {"subsection_max_points", "preprocess.subsections.max_points"},
+  };
+  return spellings;
 }
 
 bool ParseMus(const std::string& text, std::vector<double>* mus) {
@@ -95,9 +80,11 @@ void AppendRow(std::string* out, const char* fmt, ...) {
 
 int RunPreprocess(const std::vector<std::string>& positional) {
   if (positional.size() != 1) return UsageError(kVerb, "expected one G-code FILE");
-  PreprocessOptions options;
-  std::string why;
-  if (!FillOptions(&options, &why)) return UsageError(kVerb, why);
+  FitPipelineOptions fit_options;
+  if (Status s = FitOptionsFromFlags(PreprocessFlagSpellings(), &fit_options); !s.ok()) {
+    return UsageError(kVerb, s.message());
+  }
+  const PreprocessOptions& options = fit_options.preprocess;
   std::vector<double> mus;
   if (!ParseMus(FLAGS_figure_mus, &mus)) return UsageError(kVerb, "bad --figure_mus");
   const std::string out_dir =
@@ -176,24 +163,9 @@ int RunPreprocess(const std::vector<std::string>& positional) {
   }
 
   JsonWriter j;
-  j.BeginObject().Field("source", positional[0]).Key("options").BeginObject();
-  j.Field("merge_distance_mm", options.hbp.merge_distance_mm)
-      .Field("collinear_tolerance_mm", options.hbp.collinear_tolerance_mm)
-      .Field("long_line_mm", options.hbp.long_line_mm)
-      .Field("abs_angle_rad", options.hbp.abs_angle_rad)
-      .Field("parallel_angle_rad", options.hbp.parallel_angle_rad)
-      .Field("uneven_ratio", options.hbp.uneven_ratio)
-      .Field("collinear_sine", options.hbp.collinear_sine)
-      .Field("min_points", options.subsections.min_points)
-      .Field("max_points", options.subsections.max_points)
-      .Field("smoothing", options.smoothing.enabled)
-      .Field("method", SmoothingMethodName(options.smoothing.method))
-      .Field("form", SmoothingFormName(options.smoothing.form))
-      .Field("mu", options.smoothing.mu)
-      .Field("stretch_weight", options.smoothing.stretch_weight)
-      .Field("shape_weight", options.smoothing.shape_weight)
-      .Field("constraint_tolerance", options.smoothing.constraint_tolerance)
-      .EndObject();
+  j.BeginObject().Field("source", positional[0]);
+  // The options this verb reads, under their registry keys.
+  j.Key("options").Raw(FitOptionsJson(fit_options, "preprocess."));
   j.Key("stats").BeginObject()
       .Field("runs", program.toolpath.runs.size())
       .Field("original_points", total.num_original_points)
@@ -240,7 +212,8 @@ int RunPreprocess(const std::vector<std::string>& positional) {
 }  // namespace
 
 TPFIT_REGISTER_COMMAND({"preprocess",
-                        "tpfit preprocess FILE [--out DIR] [--mu M] [--smoothing_method M] ...",
+                        "tpfit preprocess FILE [--out DIR] [--set key=value,...] [--mu M] "
+                        "[--smoothing_method M] ...",
                         "hard breaks, subsections and smoothed points of every G1 run (paper "
                         "section 2)",
                         RunPreprocess});

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "base/status.h"
+
 namespace tpfit::apps {
 
 // Returns the process exit code (0 on success).
@@ -27,9 +29,11 @@ struct CommandRegistrar {
   explicit CommandRegistrar(Command command);
 };
 
-// Prints `message` to stderr prefixed with "tpfit <verb>: " and returns the
-// exit code for `status`-like failures (usage errors give 1).
+// The verbs' two error exits. UsageError prints "tpfit <verb>: message" and
+// the verb's usage line and returns 1; Fail prints "tpfit <verb>: message"
+// and returns the status's exit code (README: 2 bad input, 3 I/O, ...).
 int UsageError(const std::string& verb, const std::string& message);
+int Fail(const std::string& verb, const Status& status);
 
 }  // namespace tpfit::apps
 

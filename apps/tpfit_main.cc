@@ -10,6 +10,7 @@
 #include <string>
 
 #include "apps/command_registry.h"
+#include "experiments/fit_option_table.h"
 
 namespace tpfit::apps {
 
@@ -30,6 +31,11 @@ int UsageError(const std::string& verb, const std::string& message) {
   return 1;
 }
 
+int Fail(const std::string& verb, const Status& status) {
+  std::cerr << "tpfit " << verb << ": " << status.message() << "\n";
+  return status.ExitCode();
+}
+
 namespace {
 
 std::string UsageText() {
@@ -40,7 +46,9 @@ std::string UsageText() {
   for (const auto& [name, command] : CommandTable()) {
     text += "  " + command.usage + "\n      " + command.summary + "\n";
   }
-  text += "\n`tpfit <verb> --help` lists every flag; flags are --name=value or --name value.\n";
+  text +=
+      "\n`tpfit <verb> --help` lists every flag; flags are --name=value or --name value.\n"
+      "`tpfit <verb> --help-options` lists every option key of --set and the configs.\n";
   return text;
 }
 
@@ -69,6 +77,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> storage;
   for (int i = 2; i < argc; ++i) {
     std::string a = argv[i];
+    if (a == "--help-options" || a == "--help_options") {
+      std::cout << tpfit::FitOptionsHelp();
+      return 0;
+    }
     if (a.size() > 2 && a[0] == '-') {
       const std::size_t start = a[1] == '-' ? 2 : 1;
       const std::size_t end = std::min(a.find('='), a.size());

@@ -1,5 +1,6 @@
 #include "experiments/experiment_config.h"
 
+#include <glog/logging.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -18,12 +19,15 @@ class ConfigErrors {
  public:
   explicit ConfigErrors(std::string file) : file_(std::move(file)) {}
   Status At(const YAML::Node& node, const std::string& what) const {
+    return Status::InvalidInputAt(Location(node), what);
+  }
+  SourceLocation Location(const YAML::Node& node) const {
     SourceLocation where{file_, 0, 0};
     if (node.IsDefined()) {
       where.line = node.Mark().line + 1;
       where.column = node.Mark().column + 1;
     }
-    return Status::InvalidInputAt(where, what);
+    return where;
   }
   const std::string& file() const { return file_; }
 
@@ -64,19 +68,34 @@ Status CheckKeys(const YAML::Node& map, const std::vector<std::string>& allowed,
   return Status::Ok();
 }
 
-Status FlattenOptions(const YAML::Node& node, const std::string& prefix,
-                      const OptionSchema& schema, const ConfigErrors& err, OptionMap* out) {
+// The key an alias stands for, with a deprecation warning naming where.
+std::string CanonicalKey(const OptionSchema& schema, const std::string& key, const YAML::Node& node,
+                         const ConfigErrors& err) {
+  if (!schema.IsAlias(key)) return key;
+  LOG(WARNING) << err.Location(node).ToString() << ": option key '" << key
+               << "' is deprecated; use '" << schema.Canonical(key) << "'";
+  return schema.Canonical(key);
+}
+
+Status FlattenOptions(const YAML::Node& node, const std::string& prefix, const OptionSchema& schema,
+                      const ConfigErrors& err, OptionMap* out,
+                      std::map<std::string, SourceLocation>* locations) {
   for (const auto& kv : node) {
     const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
     if (kv.second.IsMap()) {
-      if (Status s = FlattenOptions(kv.second, key, schema, err, out); !s.ok()) return s;
+      if (Status s = FlattenOptions(kv.second, key, schema, err, out, locations); !s.ok()) {
+        return s;
+      }
       continue;
     }
     if (!kv.second.IsScalar()) return err.At(kv.second, "'" + key + "' must be a single value");
     const OptionValue value = ScalarValue(kv.second);
     std::string why;
     if (!schema.Check(key, value, &why)) return err.At(kv.first, why);
-    (*out)[key] = value;
+    const std::string canonical = CanonicalKey(schema, key, kv.first, err);
+    if (out->count(canonical) > 0) return err.At(kv.first, "'" + canonical + "' is set twice");
+    (*out)[canonical] = value;
+    (*locations)[canonical] = err.Location(kv.first);
   }
   return Status::Ok();
 }
@@ -261,7 +280,8 @@ Status ParseExperimentConfig(const std::string& yaml_text, const std::string& so
   }
   if (root["options"]) {
     if (!root["options"].IsMap()) return err.At(root["options"], "'options' must be a map");
-    if (Status s = FlattenOptions(root["options"], "", *vocab.options, err, &config->base_options);
+    if (Status s = FlattenOptions(root["options"], "", *vocab.options, err, &config->base_options,
+                                  &config->option_locations);
         !s.ok()) {
       return s;
     }
@@ -282,6 +302,11 @@ Status ParseExperimentConfig(const std::string& yaml_text, const std::string& so
         if (vocab.options->Find(axis.key) == nullptr) {
           return err.At(kv.first, "unknown key '" + axis.key + "' in sweep.axes");
         }
+        axis.key = CanonicalKey(*vocab.options, axis.key, kv.first, err);
+        for (const SweepAxis& a : config->axes) {
+          if (a.key == axis.key) return err.At(kv.first, "'" + axis.key + "' is swept twice");
+        }
+        axis.location = err.Location(kv.first);
         if (Status s = AxisValues(kv.second, axis.key, *vocab.options, err, &axis.values); !s.ok()) {
           return s;
         }

@@ -28,8 +28,9 @@ struct GeneratorSpec {
 };
 
 struct SweepAxis {
-  std::string key;
+  std::string key;  // canonical (an alias in the file is resolved)
   std::vector<OptionValue> values;
+  SourceLocation location;  // of the key in the file
 };
 
 enum class SweepMode { kProduct, kZip };
@@ -40,7 +41,8 @@ struct ExperimentConfig {
   std::string description;
   std::string stage = "fit";  // which pipeline a point runs
   std::vector<DatasetSpec> datasets;
-  OptionMap base_options;
+  OptionMap base_options;                                  // canonical keys
+  std::map<std::string, SourceLocation> option_locations;  // of base_options' keys
   SweepMode mode = SweepMode::kProduct;
   std::vector<SweepAxis> axes;
   std::vector<std::string> figures;

@@ -1,191 +1,234 @@
+// The rows of the option registry: one row a field of FitPipelineOptions,
+// keyed by its struct path. Adding an option is one row here (see
+// experiments/README.md, "Adding an option").
+
 #include "experiments/fit_option_table.h"
 
-#include <cstdlib>
-#include <sstream>
-
-#include "base/json_writer.h"
+#include "pipeline/fitter_factory.h"
+#include "solvers/solver_choice_names.h"
 
 namespace tpfit {
 namespace {
 
-// Binding helpers for the three field kinds.
-// `field` is a generic lambda returning a reference to the member, used on
-// const and non-const options alike.
-template <typename F>
-FitOptionBinding Double(const char* key, double lo, double hi, const char* doc, F field) {
-  FitOptionBinding b;
-  b.spec = {key, OptionType::kDouble, lo, hi, {}, doc};
-  b.get = [field](const FitPipelineOptions& o) {
-    return OptionValue(field(o));
-  };
-  b.set = [field](const OptionValue& v, FitPipelineOptions* o) {
-    field(*o) = std::holds_alternative<double>(v) ? std::get<double>(v)
-                                                  : static_cast<double>(std::get<std::int64_t>(v));
-  };
-  return b;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kBig = 1e9;  // upper end of weights and counts with no natural cap
+
+#define KEY_FIELD TPFIT_KEY_FIELD
+// A field of the sub-struct `outer(o)` under the key prefix + name.
+#define SUB_FIELD(name) \
+  prefix + #name, [outer](auto& o) -> auto& { return outer(o).name; }
+
+// ControlPointFitOptions, bound under prefit.fit. and c2_fit.fit. alike.
+// target_residual_mm is not bound: the pipeline sets it per request.
+template <typename Outer>
+void AddControlPointFitRows(const std::string& prefix, Outer outer,
+                            std::vector<FitOptionBinding>* t) {
+  t->push_back(
+      Double(SUB_FIELD(stretch_weight), Closed(0, kBig), "stretch energy weight (dimensionless)"));
+  t->push_back(
+      Double(SUB_FIELD(bend_weight), Closed(0, kBig), "bend energy weight (dimensionless)"));
+  t->push_back(Double(SUB_FIELD(torsion_weight), Closed(0, kBig),
+                      "torsion-proxy energy weight, integral |C'''|^2 (dimensionless)"));
+  t->push_back(Choice(SUB_FIELD(foot_point_mode),
+                      {FootPointMode::kAlternating, FootPointMode::kFreeParameters},
+                      FootPointModeName, "foot-point parameters: alternate or optimise u"));
+  t->push_back(
+      Int(SUB_FIELD(foot_point_rounds), Closed(0, 1000), "re-projection + refit rounds (count)"));
+  t->push_back(Double(SUB_FIELD(min_round_improvement), OpenHigh(0, 1),
+                      "end the rounds when one lowers the largest residual by less (fraction)"));
+  t->push_back(Int(SUB_FIELD(projection.max_iterations), Closed(0, 1000),
+                   "Newton steps per foot point (count)"));
+  t->push_back(Double(SUB_FIELD(projection.parameter_tolerance), OpenLow(0, 1),
+                      "Newton foot points stop below this step in u"));
+  t->push_back(Int(SUB_FIELD(projection.max_step_halvings), Closed(0, 100),
+                   "Newton backtracking halvings (count)"));
+  t->push_back(
+      Choice(SUB_FIELD(linear_solver),
+             {LinearSolverChoice::kAuto, LinearSolverChoice::kDenseQr,
+              LinearSolverChoice::kDenseNormalCholesky, LinearSolverChoice::kSparseNormalCholesky},
+             LinearSolverChoiceName, "Ceres linear solver"));
+  t->push_back(Int(SUB_FIELD(auto_dense_max_control_points), Closed(4, kBig),
+                   "auto linear solver: dense up to this many control points"));
+  t->push_back(Int(SUB_FIELD(fixed_parameter_max_iterations), Closed(1, kBig),
+                   "Ceres iterations per fixed-u solve"));
+  t->push_back(Int(SUB_FIELD(free_parameter_max_iterations), Closed(1, kBig),
+                   "Ceres iterations per free-u solve"));
+  t->push_back(Double(SUB_FIELD(function_tolerance), OpenLow(0, 1),
+                      "Ceres relative cost change, fixed-u solves"));
+  t->push_back(Double(SUB_FIELD(free_parameter_function_tolerance), OpenLow(0, 1),
+                      "Ceres relative cost change, free-u solves"));
+  t->push_back(Double(SUB_FIELD(gradient_tolerance), OpenLow(0, 1), "Ceres relative gradient"));
+  t->push_back(Double(SUB_FIELD(parameter_tolerance), OpenLow(0, 1), "Ceres relative step"));
+  t->push_back(Double(SUB_FIELD(min_tangent_handle_mm), Closed(0, 1e3),
+                      "least length of an imposed end-tangent handle (mm)"));
 }
 
-template <typename F>
-FitOptionBinding Int(const char* key, double lo, double hi, const char* doc, F field) {
-  FitOptionBinding b;
-  b.spec = {key, OptionType::kInt, lo, hi, {}, doc};
-  b.get = [field](const FitPipelineOptions& o) {
-    return OptionValue(static_cast<std::int64_t>(field(o)));
-  };
-  b.set = [field](const OptionValue& v, FitPipelineOptions* o) {
-    field(*o) = static_cast<int>(std::get<std::int64_t>(v));
-  };
-  return b;
+// PenaltySchedule, bound under preprocess.smoothing.schedule. and blend.schedule.
+template <typename Outer>
+void AddScheduleRows(const std::string& prefix, Outer outer, std::vector<FitOptionBinding>* t) {
+  t->push_back(Double(SUB_FIELD(initial_weight), OpenLow(0, 1e300),
+                      "penalty/AL: first constraint weight, at most max_weight"));
+  t->push_back(Double(SUB_FIELD(growth), OpenLow(1, 1e6), "penalty/AL: weight growth factor"));
+  t->push_back(Double(SUB_FIELD(max_weight), OpenLow(0, 1e300), "penalty/AL: weight cap"));
+  t->push_back(Double(SUB_FIELD(required_decrease), Open(0, 1),
+                      "AL: grow the weight unless the violation fell below this fraction"));
+  t->push_back(Int(SUB_FIELD(max_outer_iterations), Closed(1, 100000),
+                   "penalty/AL outer iterations (inner solves)"));
 }
 
-template <typename F>
-FitOptionBinding Bool(const char* key, const char* doc, F field) {
-  FitOptionBinding b;
-  b.spec = {key, OptionType::kBool, 0, 0, {}, doc};
-  b.get = [field](const FitPipelineOptions& o) {
-    return OptionValue(field(o));
-  };
-  b.set = [field](const OptionValue& v, FitPipelineOptions* o) { field(*o) = std::get<bool>(v); };
-  return b;
+void AddTopRows(std::vector<FitOptionBinding>* t) {
+  t->push_back(Double(KEY_FIELD(tolerance_mm), OpenLow(0, 1e3), "tolerance band half-width (mm)"));
+  t->push_back(
+      Double(KEY_FIELD(chord_share), Open(0, 1), "share of the tolerance for output chords"));
+  t->push_back(Double(KEY_FIELD(smoothing_share), OpenLow(0, 1),
+                      "share of the fit tolerance point smoothing may move a point"));
+  t->push_back(Int(KEY_FIELD(threads), Closed(0, 4096), "worker threads; 0: all cores"));
+  {
+    FitOptionBinding b;
+    b.spec.key = "fitter";
+    b.spec.type = OptionType::kString;
+    b.spec.choices = FitterNames();  // only the fitters built in
+    b.spec.doc = "C2-stage fitter";
+    b.get = [](const FitPipelineOptions& o) { return OptionValue(o.fitter); };
+    b.set = [](const OptionValue& v, FitPipelineOptions* o) {
+      o->fitter = std::get<std::string>(v);
+    };
+    t->push_back(b);
+  }
+  t->push_back(Int(KEY_FIELD(soft_break_tangent_window), Closed(0, 1000),
+                   "points on either side for the soft-break tangent; 0: none"));
+  t->push_back(Bool(KEY_FIELD(blend_enabled), "G2 blending at soft breaks on/off"));
 }
 
-// A string option backed by an enum: `names[i]` <-> `values[i]`.
-template <typename E, typename F>
-FitOptionBinding Choice(const char* key, const char* doc, std::vector<std::string> names,
-                        std::vector<E> values, F field) {
-  FitOptionBinding b;
-  b.spec = {key, OptionType::kString, 0, 0, names, doc};
-  b.get = [=](const FitPipelineOptions& o) {
-    const E e = field(o);
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (values[i] == e) return OptionValue(names[i]);
-    }
-    return OptionValue(std::string("?"));
-  };
-  b.set = [=](const OptionValue& v, FitPipelineOptions* o) {
-    const std::string& s = std::get<std::string>(v);
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == s) field(*o) = values[i];
-    }
-  };
-  return b;
+void AddPreprocessRows(std::vector<FitOptionBinding>* t) {
+  t->push_back(Double(KEY_FIELD(preprocess.hbp.merge_distance_mm), Closed(0, 1e3),
+                      "point reduction distance (mm)"));
+  t->push_back(Double(KEY_FIELD(preprocess.hbp.collinear_tolerance_mm), Closed(0, 1e3),
+                      "polyline simplification tolerance (mm)"));
+  t->push_back(Double(KEY_FIELD(preprocess.hbp.long_line_mm), OpenLow(0, 1e6),
+                      "isLongDis segment length (mm)"));
+  t->push_back(Double(KEY_FIELD(preprocess.hbp.abs_angle_rad), OpenLow(0, kPi),
+                      "isAbsHBP turning angle (rad), above parallel_angle_rad"));
+  t->push_back(Double(KEY_FIELD(preprocess.hbp.parallel_angle_rad), OpenHigh(0, kPi),
+                      "isParallel turning angle (rad)"));
+  t->push_back(Double(KEY_FIELD(preprocess.hbp.uneven_ratio), OpenLow(1, 1e6),
+                      "isUneven segment length ratio"));
+  t->push_back(Double(KEY_FIELD(preprocess.hbp.collinear_sine), OpenHigh(0, 1),
+                      "sine below which three points are collinear"));
+  t->push_back(Int(KEY_FIELD(preprocess.subsections.min_points), Closed(2, 100000),
+                   "least points per cut subsection"));
+  t->push_back(Int(KEY_FIELD(preprocess.subsections.max_points), Closed(3, 200000),
+                   "most points per subsection, at least 2 min_points - 1"));
+  t->push_back(Bool(KEY_FIELD(preprocess.smoothing.enabled), "point smoothing on/off"));
+  t->push_back(Choice(
+      KEY_FIELD(preprocess.smoothing.method),
+      {SmoothingMethod::kPenalty, SmoothingMethod::kAugmentedLagrangian, SmoothingMethod::kExact},
+      SmoothingMethodName, "spread-constraint solver"));
+  t->push_back(Choice(KEY_FIELD(preprocess.smoothing.form),
+                      {SmoothingForm::kConvex, SmoothingForm::kLiteral}, SmoothingFormName,
+                      "objective form"));
+  t->push_back(
+      Double(KEY_FIELD(preprocess.smoothing.mu), Closed(0, 1), "shape-preservation weight mu"));
+  t->push_back(Double(KEY_FIELD(preprocess.smoothing.stretch_weight), Closed(0, 1e6),
+                      "stretch term factor"));
+  t->push_back(
+      Double(KEY_FIELD(preprocess.smoothing.shape_weight), Closed(0, 1e6), "shape term factor"));
+  t->push_back(
+      Bool(KEY_FIELD(preprocess.smoothing.constrain_spread), "centroid-spread constraint on/off"));
+  t->push_back(Double(KEY_FIELD(preprocess.smoothing.constraint_tolerance), OpenLow(0, 1),
+                      "penalty/AL: stop at this relative spread violation"));
+  t->push_back(Double(KEY_FIELD(preprocess.smoothing.objective_tolerance), OpenLow(0, 1),
+                      "AL: stop when the objective changes by less (relative)"));
+  AddScheduleRows(
+      "preprocess.smoothing.schedule.",
+      [](auto& o) -> auto& { return o.preprocess.smoothing.schedule; }, t);
+  t->push_back(Int(KEY_FIELD(preprocess.smoothing.max_inner_iterations), Closed(1, 100000),
+                   "Ceres iterations per inner solve"));
 }
 
-#define FIELD(path) [](auto& o) -> auto& { return o.path; }
+void AddFitRows(std::vector<FitOptionBinding>* t) {
+  t->push_back(Bool(KEY_FIELD(prefit.enabled), "C1 pre-fit B-Spline0 on/off"));
+  t->push_back(Double(KEY_FIELD(prefit.control_points_per_point), OpenLow(0, 1),
+                      "pre-fit control points per data point, first attempt"));
+  t->push_back(Double(KEY_FIELD(prefit.tolerance_share), Open(0, 0.95),
+                      "share of the fit tolerance B-Spline0 may leave the smoothed points "
+                      "(with smoothing_share below 0.95)"));
+  t->push_back(Int(KEY_FIELD(prefit.max_refinements), Closed(0, 100),
+                   "pre-fit control point doublings before using the smoothed points"));
+  AddControlPointFitRows(
+      "prefit.fit.", [](auto& o) -> auto& { return o.prefit.fit; }, t);
+  t->push_back(
+      Double(KEY_FIELD(resample.samples_per_point), OpenLow(0, 100), "samples per data point"));
+  t->push_back(
+      Int(KEY_FIELD(resample.min_samples), Closed(4, 1000000), "least samples per subsection"));
+  t->push_back(Double(KEY_FIELD(resample.flat_curvature_factor), OpenLow(0, 1e6),
+                      "k0 * L: curvature floor of the sample density (dimensionless)"));
+  t->push_back(Int(KEY_FIELD(resample.density_stations_per_span), Closed(2, 10000),
+                   "curvature stations per B-Spline0 span"));
+  t->push_back(Choice(KEY_FIELD(c2_fit.knot_strategy),
+                      {KnotStrategy::kUniform, KnotStrategy::kAveraging, KnotStrategy::kAdaptive},
+                      KnotStrategyName, "knot vector strategy"));
+  t->push_back(Choice(KEY_FIELD(c2_fit.insertion),
+                      {KnotInsertion::kSpanMidpoint, KnotInsertion::kWorstPoint}, KnotInsertionName,
+                      "adaptive knots: where a knot is inserted"));
+  t->push_back(Int(KEY_FIELD(c2_fit.initial_control_points), Closed(4, 1000000),
+                   "control points of the first round, at most max_control_points"));
+  t->push_back(Int(KEY_FIELD(c2_fit.max_control_points), Closed(4, 1000000),
+                   "control point cap per subsection"));
+  t->push_back(Int(KEY_FIELD(c2_fit.max_rounds), Closed(1, 100000), "knot refinement rounds"));
+  t->push_back(Double(KEY_FIELD(c2_fit.growth_factor), OpenLow(1, 100),
+                      "uniform/averaging knots: control points x this per round"));
+  t->push_back(Double(KEY_FIELD(c2_fit.min_insertion_span_fraction), OpenHigh(0, 0.5),
+                      "worst-point insertion: nearest allowed to a span end (fraction)"));
+  t->push_back(Bool(KEY_FIELD(c2_fit.scale_energy_weights),
+                    "read the energy weights as dimensionless (scaled per request)"));
+  t->push_back(Bool(KEY_FIELD(c2_fit.stop_rounds_at_tolerance),
+                    "end a knot vector's rounds once every point is within the tolerance"));
+  AddControlPointFitRows(
+      "c2_fit.fit.", [](auto& o) -> auto& { return o.c2_fit.fit; }, t);
+}
+
+void AddBlendRows(std::vector<FitOptionBinding>* t) {
+  t->push_back(Int(KEY_FIELD(blend.num_spans), Closed(2, 64), "spans of a blending cubic"));
+  t->push_back(
+      Double(KEY_FIELD(blend.joint_weight), Closed(0, kBig), "data weight of the joint point"));
+  t->push_back(Double(KEY_FIELD(blend.data_weight), Closed(0, kBig),
+                      "data weight of the other points inside a blend"));
+  t->push_back(Double(KEY_FIELD(blend.bend_weight), Closed(0, kBig), "blend fairing weight"));
+  t->push_back(
+      Choice(KEY_FIELD(blend.constraint_method),
+             {BlendConstraintMethod::kPenalty, BlendConstraintMethod::kAugmentedLagrangian},
+             BlendConstraintMethodName, "curvature-vector constraint solver"));
+  AddScheduleRows(
+      "blend.schedule.", [](auto& o) -> auto& { return o.blend.schedule; }, t);
+  t->push_back(Double(KEY_FIELD(blend.curvature_relative_tolerance), OpenLow(0, 1e3),
+                      "stop at this relative curvature-vector difference"));
+  t->push_back(Double(KEY_FIELD(blend.curvature_floor_per_mm), OpenLow(0, 1e6),
+                      "curvature floor of the relative difference (1/mm)"));
+  t->push_back(Int(KEY_FIELD(blend.max_inner_iterations), Closed(1, 100000),
+                   "Levenberg-Marquardt iterations per solve"));
+  t->push_back(Double(KEY_FIELD(blend.min_tangent_length_fraction), Open(0, 1),
+                      "least end tangent length (fraction of the chord)"));
+  t->push_back(Int(KEY_FIELD(blend.inflexion_samples), Closed(2, 100000),
+                   "curvature samples per piece for inflexions"));
+  t->push_back(Int(KEY_FIELD(blend.band_samples), Closed(2, 100000),
+                   "samples of the blend checked against the band"));
+  t->push_back(Double(KEY_FIELD(blend.shrink_factor), Open(0, 1),
+                      "half-length factor after a failed band check"));
+  t->push_back(Int(KEY_FIELD(blend.max_attempts), Closed(1, 1000), "band checks before giving up"));
+}
+
+#undef SUB_FIELD
+#undef KEY_FIELD
 
 std::vector<FitOptionBinding> MakeBindings() {
   std::vector<FitOptionBinding> t;
-  t.push_back(Double("tolerance_mm", 1e-6, 100.0, "tolerance band half-width (mm)",
-                     FIELD(tolerance_mm)));
-  t.push_back(Double("chord_share", 0.01, 0.9, "share of the tolerance for output chords",
-                     FIELD(chord_share)));
-  t.push_back(Double("smoothing_share", 0.01, 0.9,
-                     "share of the fit tolerance point smoothing may move a point",
-                     FIELD(smoothing_share)));
-  t.push_back(Double("prefit.tolerance_share", 0.01, 0.9,
-                     "share of the fit tolerance B-Spline0 may leave the smoothed points",
-                     FIELD(prefit.tolerance_share)));
-  {
-    FitOptionBinding b;
-    b.spec = {"fitter", OptionType::kString, 0, 0, {"ceres", "occ-bsc", "occ-p2b", "occ-var"},
-              "C2-stage fitter"};
-    b.get = [](const FitPipelineOptions& o) { return OptionValue(o.fitter); };
-    b.set = [](const OptionValue& v, FitPipelineOptions* o) { o->fitter = std::get<std::string>(v); };
-    t.push_back(b);
-  }
-  t.push_back(Double("hbp.merge_distance_mm", 0.0, 10.0, "point reduction distance (mm)",
-                     FIELD(preprocess.hbp.merge_distance_mm)));
-  t.push_back(Double("hbp.collinear_tolerance_mm", 0.0, 10.0,
-                     "polyline simplification tolerance (mm)",
-                     FIELD(preprocess.hbp.collinear_tolerance_mm)));
-  t.push_back(Double("hbp.long_line_mm", 0.0, 1e6, "isLongDis segment length (mm)",
-                     FIELD(preprocess.hbp.long_line_mm)));
-  t.push_back(Double("hbp.abs_angle_rad", 0.0, 3.15, "isAbsHBP turning angle (rad)",
-                     FIELD(preprocess.hbp.abs_angle_rad)));
-  t.push_back(Double("hbp.parallel_angle_rad", 0.0, 3.15, "isParallel turning angle (rad)",
-                     FIELD(preprocess.hbp.parallel_angle_rad)));
-  t.push_back(Double("hbp.uneven_ratio", 1.0, 1e6, "isUneven segment length ratio",
-                     FIELD(preprocess.hbp.uneven_ratio)));
-  t.push_back(Int("subsection.min_points", 2, 100000, "least points per subsection",
-                  FIELD(preprocess.subsections.min_points)));
-  t.push_back(Int("subsection.max_points", 3, 100000, "most points per subsection",
-                  FIELD(preprocess.subsections.max_points)));
-  t.push_back(Bool("smoothing.enabled", "point smoothing on/off", FIELD(preprocess.smoothing.enabled)));
-  t.push_back(Choice<SmoothingMethod>(
-      "smoothing.method", "constraint solver", {"penalty", "augmented_lagrangian", "exact"},
-      {SmoothingMethod::kPenalty, SmoothingMethod::kAugmentedLagrangian, SmoothingMethod::kExact},
-      FIELD(preprocess.smoothing.method)));
-  t.push_back(Choice<SmoothingForm>("smoothing.form", "objective form", {"convex", "literal"},
-                                    {SmoothingForm::kConvex, SmoothingForm::kLiteral},
-                                    FIELD(preprocess.smoothing.form)));
-  t.push_back(Double("smoothing.mu", 0.0, 1.0, "shape-preservation weight mu",
-                     FIELD(preprocess.smoothing.mu)));
-  t.push_back(Double("smoothing.stretch_weight", 0.0, 1e6, "stretch term factor",
-                     FIELD(preprocess.smoothing.stretch_weight)));
-  t.push_back(Double("smoothing.shape_weight", 0.0, 1e6, "shape term factor",
-                     FIELD(preprocess.smoothing.shape_weight)));
-  t.push_back(Bool("smoothing.constrain_spread", "centroid-spread constraint on/off",
-                   FIELD(preprocess.smoothing.constrain_spread)));
-  t.push_back(Bool("prefit.enabled", "C1 pre-fit B-Spline0 on/off", FIELD(prefit.enabled)));
-  t.push_back(Double("prefit.control_points_per_point", 0.01, 1.0,
-                     "pre-fit control points per data point",
-                     FIELD(prefit.control_points_per_point)));
-  t.push_back(Double("prefit.stretch_weight", 0.0, 1e6, "pre-fit stretch energy weight",
-                     FIELD(prefit.fit.stretch_weight)));
-  t.push_back(Double("prefit.bend_weight", 0.0, 1e6, "pre-fit bend energy weight",
-                     FIELD(prefit.fit.bend_weight)));
-  t.push_back(Double("prefit.torsion_weight", 0.0, 1e6, "pre-fit torsion(-proxy) energy weight",
-                     FIELD(prefit.fit.torsion_weight)));
-  t.push_back(Int("prefit.foot_point_rounds", 0, 100,
-                  "pre-fit: re-projection + refit rounds per attempt",
-                  FIELD(prefit.fit.foot_point_rounds)));
-  t.push_back(Double("prefit.min_round_improvement", 0.0, 0.99,
-                     "pre-fit: end the rounds when one lowers the largest residual by less "
-                     "than this fraction",
-                     FIELD(prefit.fit.min_round_improvement)));
-  t.push_back(Double("resample.samples_per_point", 0.05, 20.0, "samples per data point",
-                     FIELD(resample.samples_per_point)));
-  t.push_back(Int("resample.min_samples", 4, 100000, "least samples per subsection",
-                  FIELD(resample.min_samples)));
-  t.push_back(Double("fit.stretch_weight", 0.0, 1e6, "C2 fit stretch energy weight",
-                     FIELD(c2_fit.fit.stretch_weight)));
-  t.push_back(Double("fit.bend_weight", 0.0, 1e6, "C2 fit bend energy weight",
-                     FIELD(c2_fit.fit.bend_weight)));
-  t.push_back(Double("fit.torsion_weight", 0.0, 1e6, "C2 fit torsion(-proxy) energy weight",
-                     FIELD(c2_fit.fit.torsion_weight)));
-  t.push_back(Choice<KnotStrategy>("fit.knots", "knot vector strategy",
-                                   {"uniform", "averaging", "adaptive"},
-                                   {KnotStrategy::kUniform, KnotStrategy::kAveraging,
-                                    KnotStrategy::kAdaptive},
-                                   FIELD(c2_fit.knot_strategy)));
-  t.push_back(Choice<FootPointMode>("fit.foot_points", "foot-point parameters",
-                                    {"alternating", "free"},
-                                    {FootPointMode::kAlternating, FootPointMode::kFreeParameters},
-                                    FIELD(c2_fit.fit.foot_point_mode)));
-  t.push_back(Int("fit.foot_point_rounds", 0, 100,
-                  "C2 fit: re-projection + refit rounds per knot vector",
-                  FIELD(c2_fit.fit.foot_point_rounds)));
-  t.push_back(Double("fit.min_round_improvement", 0.0, 0.99,
-                     "C2 fit: end the rounds when one lowers the largest residual by less "
-                     "than this fraction",
-                     FIELD(c2_fit.fit.min_round_improvement)));
-  t.push_back(Int("fit.max_control_points", 4, 100000, "control point cap per subsection",
-                  FIELD(c2_fit.max_control_points)));
-  t.push_back(Int("soft_break_tangent_window", 0, 1000,
-                  "points on either side for the soft-break tangent; 0: none",
-                  FIELD(soft_break_tangent_window)));
-  t.push_back(Bool("blend.enabled", "G2 blending at soft breaks on/off", FIELD(blend_enabled)));
-  t.push_back(Choice<BlendConstraintMethod>(
-      "blend.method", "curvature-vector constraint", {"penalty", "augmented_lagrangian"},
-      {BlendConstraintMethod::kPenalty, BlendConstraintMethod::kAugmentedLagrangian},
-      FIELD(blend.constraint_method)));
-  t.push_back(Int("blend.num_spans", 2, 64, "spans of a blending cubic", FIELD(blend.num_spans)));
-  t.push_back(Double("blend.bend_weight", 0.0, 1e6, "blend fairing weight",
-                     FIELD(blend.bend_weight)));
+  AddTopRows(&t);
+  AddPreprocessRows(&t);
+  AddFitRows(&t);
+  AddBlendRows(&t);
   return t;
 }
-
-#undef FIELD
 
 }  // namespace
 
@@ -194,84 +237,41 @@ const std::vector<FitOptionBinding>& FitOptionBindings() {
   return table;
 }
 
-OptionSchema FitOptionSchema() {
-  OptionSchema schema;
-  for (const FitOptionBinding& b : FitOptionBindings()) schema.Add(b.spec);
-  return schema;
-}
-
-Status ApplyFitOptions(const OptionMap& values, FitPipelineOptions* options) {
-  static const OptionSchema schema = FitOptionSchema();
-  for (const auto& [key, value] : values) {
-    std::string why;
-    if (!schema.Check(key, value, &why)) return Status::InvalidInput(why);
-    for (const FitOptionBinding& b : FitOptionBindings()) {
-      if (b.spec.key == key) b.set(value, options);
-    }
-  }
-  std::string why;
-  if (!options->IsValid(&why)) return Status::InvalidInput("invalid options: " + why);
-  return Status::Ok();
-}
-
-Status ParseOptionAssignments(const std::string& text, OptionMap* values) {
-  static const OptionSchema schema = FitOptionSchema();
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (item.empty()) continue;
-    const std::size_t eq = item.find('=');
-    if (eq == std::string::npos) {
-      return Status::InvalidInput("--set expects key=value, got '" + item + "'");
-    }
-    const std::string key = item.substr(0, eq);
-    const std::string text_value = item.substr(eq + 1);
-    const OptionSpec* spec = schema.Find(key);
-    if (spec == nullptr) return Status::InvalidInput("--set: unknown key '" + key + "'");
-    OptionValue value = text_value;
-    char* end = nullptr;
-    switch (spec->type) {
-      case OptionType::kBool:
-        if (text_value != "true" && text_value != "false") {
-          return Status::InvalidInput("--set: '" + key + "' must be true or false");
-        }
-        value = text_value == "true";
-        break;
-      case OptionType::kInt: {
-        const long long v = std::strtoll(text_value.c_str(), &end, 10);
-        if (end == text_value.c_str() || *end != '\0') {
-          return Status::InvalidInput("--set: '" + key + "' must be an integer");
-        }
-        value = static_cast<std::int64_t>(v);
-        break;
-      }
-      case OptionType::kDouble: {
-        const double v = std::strtod(text_value.c_str(), &end);
-        if (end == text_value.c_str() || *end != '\0') {
-          return Status::InvalidInput("--set: '" + key + "' must be a number");
-        }
-        value = v;
-        break;
-      }
-      case OptionType::kString:
-        break;
-    }
-    std::string why;
-    if (!schema.Check(key, value, &why)) return Status::InvalidInput("--set: " + why);
-    (*values)[key] = value;
-  }
-  return Status::Ok();
-}
-
-std::string FitOptionsJson(const FitPipelineOptions& options) {
-  JsonWriter w;
-  w.BeginObject();
-  for (const FitOptionBinding& b : FitOptionBindings()) {
-    w.Key(b.spec.key);
-    std::visit([&w](const auto& x) { w.Value(x); }, b.get(options));
-  }
-  w.EndObject();
-  return w.str();
+const std::vector<std::pair<std::string, std::string>>& DeprecatedFitOptionKeys() {
+  // The short keys of the first release (configs in experiments/ used them).
+  static const std::vector<std::pair<std::string, std::string>> aliases = {
+      {"hbp.merge_distance_mm", "preprocess.hbp.merge_distance_mm"},
+      {"hbp.collinear_tolerance_mm", "preprocess.hbp.collinear_tolerance_mm"},
+      {"hbp.long_line_mm", "preprocess.hbp.long_line_mm"},
+      {"hbp.abs_angle_rad", "preprocess.hbp.abs_angle_rad"},
+      {"hbp.parallel_angle_rad", "preprocess.hbp.parallel_angle_rad"},
+      {"hbp.uneven_ratio", "preprocess.hbp.uneven_ratio"},
+      {"subsection.min_points", "preprocess.subsections.min_points"},
+      {"subsection.max_points", "preprocess.subsections.max_points"},
+      {"smoothing.enabled", "preprocess.smoothing.enabled"},
+      {"smoothing.method", "preprocess.smoothing.method"},
+      {"smoothing.form", "preprocess.smoothing.form"},
+      {"smoothing.mu", "preprocess.smoothing.mu"},
+      {"smoothing.stretch_weight", "preprocess.smoothing.stretch_weight"},
+      {"smoothing.shape_weight", "preprocess.smoothing.shape_weight"},
+      {"smoothing.constrain_spread", "preprocess.smoothing.constrain_spread"},
+      {"prefit.stretch_weight", "prefit.fit.stretch_weight"},
+      {"prefit.bend_weight", "prefit.fit.bend_weight"},
+      {"prefit.torsion_weight", "prefit.fit.torsion_weight"},
+      {"prefit.foot_point_rounds", "prefit.fit.foot_point_rounds"},
+      {"prefit.min_round_improvement", "prefit.fit.min_round_improvement"},
+      {"fit.stretch_weight", "c2_fit.fit.stretch_weight"},
+      {"fit.bend_weight", "c2_fit.fit.bend_weight"},
+      {"fit.torsion_weight", "c2_fit.fit.torsion_weight"},
+      {"fit.knots", "c2_fit.knot_strategy"},
+      {"fit.foot_points", "c2_fit.fit.foot_point_mode"},
+      {"fit.foot_point_rounds", "c2_fit.fit.foot_point_rounds"},
+      {"fit.min_round_improvement", "c2_fit.fit.min_round_improvement"},
+      {"fit.max_control_points", "c2_fit.max_control_points"},
+      {"blend.enabled", "blend_enabled"},
+      {"blend.method", "blend.constraint_method"},
+  };
+  return aliases;
 }
 
 }  // namespace tpfit

@@ -14,8 +14,19 @@ void OptionSchema::Add(OptionSpec spec) {
   specs_.push_back(std::move(spec));
 }
 
+void OptionSchema::AddAlias(const std::string& alias, const std::string& key) {
+  CHECK(index_.count(key) == 1) << "alias " << alias << " of unknown key " << key;
+  CHECK(index_.count(alias) == 0 && aliases_.count(alias) == 0) << "duplicate key " << alias;
+  aliases_[alias] = key;
+}
+
+std::string OptionSchema::Canonical(const std::string& key) const {
+  const auto it = aliases_.find(key);
+  return it == aliases_.end() ? key : it->second;
+}
+
 const OptionSpec* OptionSchema::Find(const std::string& key) const {
-  const auto it = index_.find(key);
+  const auto it = index_.find(Canonical(key));
   return it == index_.end() ? nullptr : &specs_[it->second];
 }
 
@@ -66,14 +77,24 @@ bool OptionSchema::Check(const std::string& key, const OptionValue& value,
       }
       break;
   }
-  if (number < spec->min_value || number > spec->max_value) {
+  const bool below = spec->min_exclusive ? number <= spec->min_value : number < spec->min_value;
+  const bool above = spec->max_exclusive ? number >= spec->max_value : number > spec->max_value;
+  if (below || above) {
     char buf[160];
-    std::snprintf(buf, sizeof(buf), "'%s' = %.10g is out of range [%.10g, %.10g]", key.c_str(),
-                  number, spec->min_value, spec->max_value);
+    std::snprintf(buf, sizeof(buf), "'%s' = %.10g is out of range %s", key.c_str(), number,
+                  OptionRangeText(*spec).c_str());
     *why = buf;
     return false;
   }
   return true;
+}
+
+std::string OptionRangeText(const OptionSpec& spec) {
+  if (spec.type != OptionType::kInt && spec.type != OptionType::kDouble) return "";
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "%c%.10g, %.10g%c", spec.min_exclusive ? '(' : '[',
+                spec.min_value, spec.max_value, spec.max_exclusive ? ')' : ']');
+  return buf;
 }
 
 std::string OptionValueText(const OptionValue& value) {

@@ -25,15 +25,27 @@ using OptionMap = std::map<std::string, OptionValue>;
 struct OptionSpec {
   std::string key;
   OptionType type = OptionType::kDouble;
-  double min_value = -1e300;  // inclusive, for kInt and kDouble
-  double max_value = 1e300;   // inclusive
+  double min_value = -1e300;         // for kInt and kDouble, inclusive unless min_exclusive
+  double max_value = 1e300;          // inclusive unless max_exclusive
   std::vector<std::string> choices;  // allowed strings for kString (empty: any)
   std::string doc;                   // one line, with the unit
+  bool min_exclusive = false;        // the range is (min, ...
+  bool max_exclusive = false;        // ..., max)
 };
+
+// "[lo, hi]", "(lo, hi)" and so on; empty for bools and strings.
+std::string OptionRangeText(const OptionSpec& spec);
 
 class OptionSchema {
  public:
   void Add(OptionSpec spec);
+  // An old spelling of `key` (an existing key), accepted for one release.
+  void AddAlias(const std::string& alias, const std::string& key);
+  // The key `key` stands for: itself, or the key an alias names.
+  std::string Canonical(const std::string& key) const;
+  bool IsAlias(const std::string& key) const { return aliases_.count(key) > 0; }
+  const std::map<std::string, std::string>& aliases() const { return aliases_; }
+  // Finds keys and aliases alike.
   const OptionSpec* Find(const std::string& key) const;
   const std::vector<OptionSpec>& specs() const { return specs_; }
 
@@ -43,6 +55,7 @@ class OptionSchema {
  private:
   std::vector<OptionSpec> specs_;
   std::map<std::string, std::size_t> index_;
+  std::map<std::string, std::string> aliases_;  // alias -> key
 };
 
 // Stable text form: bools as true/false, ints as digits, doubles with 17

@@ -17,13 +17,61 @@ bool Needs(const ExperimentConfig& config, std::initializer_list<const char*> fi
   return false;
 }
 
+// The options a point runs with: the registry defaults, the point's values,
+// the runner's thread count.
+Status PointOptions(const SweepPoint& point, const PointRunnerOptions& options,
+                    FitPipelineOptions* out) {
+  *out = FitPipelineOptions();
+  if (Status s = ApplyFitOptions(point.options, out); !s.ok()) return s;
+  out->threads = options.threads_per_point;
+  return ValidateFitOptions(*out);
+}
+
+// Where the config sets the key `message` names, else its first swept key.
+SourceLocation BlameLocation(const ExperimentConfig& config, const std::string& message) {
+  std::string best;
+  SourceLocation where{config.source_path, 0, 0};
+  for (const SweepAxis& a : config.axes) {
+    if (message.find(a.key) != std::string::npos && a.key.size() > best.size()) {
+      best = a.key;
+      where = a.location;
+    }
+  }
+  for (const auto& [key, location] : config.option_locations) {
+    if (message.find(key) != std::string::npos && key.size() > best.size()) {
+      best = key;
+      where = location;
+    }
+  }
+  if (best.empty() && !config.axes.empty()) where = config.axes.front().location;
+  return where;
+}
+
 }  // namespace
 
+Status ResolveSweepPoints(const ExperimentConfig& config, const PointRunnerOptions& options,
+                          std::vector<SweepPoint>* points) {
+  for (SweepPoint& p : *points) {
+    FitPipelineOptions applied;
+    if (Status s = PointOptions(p, options, &applied); !s.ok()) {
+      std::string values;
+      for (const auto& [k, v] : p.axis_values) {
+        values += (values.empty() ? "" : ", ") + k + " = " + OptionValueShortText(v);
+      }
+      return Status::InvalidInputAt(BlameLocation(config, s.message()),
+                                    "point " + std::to_string(p.index) +
+                                        (values.empty() ? "" : " (" + values + ")") + ": " +
+                                        s.message());
+    }
+    p.full_options_json = FitOptionsJson(applied);
+  }
+  return Status::Ok();
+}
+
 const ConfigVocabulary& SweepVocabulary() {
-  static const OptionSchema schema = FitOptionSchema();
   static const ConfigVocabulary vocab = [] {
     ConfigVocabulary v;
-    v.options = &schema;
+    v.options = &FitOptionSchema();
     v.generators = DatasetGenerators();
     v.file_params = FileDatasetParams();
     v.stages = {"fit", "smooth", "preprocess"};
@@ -45,8 +93,7 @@ PointRunner MakePointRunner(DatasetList datasets, const PointRunnerOptions& opti
     context.program = datasets[point.dataset_index].get();
     context.artifact_dir = artifact_dir;
     context.output_decimals_mm = options.output_decimals_mm;
-    if (Status s = ApplyFitOptions(point.options, &context.options); !s.ok()) return s;
-    context.options.threads = options.threads_per_point;
+    if (Status s = PointOptions(point, options, &context.options); !s.ok()) return s;
     if (config.stage == "fit") {
       context.write_artifacts = Needs(config, {"fit_overlay", "curvature"});
       return RunFitStage(context, metrics);

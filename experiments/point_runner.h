@@ -32,4 +32,12 @@ struct PointRunnerOptions {
 
 PointRunner MakePointRunner(DatasetList datasets, const PointRunnerOptions& options);
 
+// Validates every point's options as the runner will apply them (threads
+// included) before any work, and fills each point's full_options_json. The
+// first invalid point gives InvalidInput at the file:line:column of the
+// config key its message names (else of its first swept key).
+[[nodiscard]] Status ResolveSweepPoints(const ExperimentConfig& config,
+                                        const PointRunnerOptions& options,
+                                        std::vector<SweepPoint>* points);
+
 }  // namespace tpfit

@@ -19,6 +19,9 @@ struct SweepPoint {
   OptionMap axis_values;          // just the swept keys
   std::string effective_config;   // canonical JSON of what is run
   std::string hash;               // 16 hex digits of FNV-1a 64 of effective_config
+  // Every option of the registry as this point runs it (JSON object), filled
+  // by ResolveSweepPoints; recorded beside effective_config, not hashed.
+  std::string full_options_json;
 };
 
 std::vector<SweepPoint> ExpandSweep(const ExperimentConfig& config);

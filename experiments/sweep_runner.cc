@@ -1,16 +1,15 @@
 #include "experiments/sweep_runner.h"
 
-#include <atomic>
+#include <yaml-cpp/yaml.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
-#include <thread>
-
-#include <yaml-cpp/yaml.h>
 
 #include "base/atomic_file.h"
 #include "base/json_writer.h"
+#include "base/parallel_for.h"
 
 namespace tpfit {
 namespace {
@@ -45,6 +44,7 @@ std::string PointJson(const ExperimentConfig& config, const SweepPoint& p,
   for (const auto& [k, v] : p.axis_values) w.Field(k, OptionValueShortText(v));
   w.EndObject();
   w.Key("effective_config").Raw(p.effective_config);
+  if (!p.full_options_json.empty()) w.Key("options").Raw(p.full_options_json);
   w.Field("status", status.ok() ? "ok" : "failed");
   w.Field("message", status.message());
   w.Key("metrics").BeginObject();
@@ -80,39 +80,31 @@ Status RunSweep(const ExperimentConfig& config, const std::vector<SweepPoint>& p
       todo.push_back(&p);
     }
   }
-  std::atomic<std::size_t> next{0};
   std::mutex mutex;  // guards summary, progress output and the first I/O error
   Status io_error;
-  const auto worker = [&]() {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= todo.size()) return;
-      const SweepPoint& p = *todo[i];
-      const std::string artifacts = options.out_dir + "/points/" + p.hash;
-      PointMetrics metrics;
-      const auto t0 = std::chrono::steady_clock::now();
-      Status status = MakeDirectories(artifacts);
-      if (status.ok()) status = runner(config, p, artifacts, &metrics);
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const Status written = WriteFileAtomically(
-          PointFilePath(options.out_dir, p), PointJson(config, p, options, status, metrics, seconds));
-      std::lock_guard<std::mutex> lock(mutex);
-      ++summary->ran;
-      if (!status.ok()) ++summary->failed;
-      if (!written.ok() && io_error.ok()) io_error = written;
-      if (options.show_progress) {
-        std::cerr << "[sweep " << config.name << "] " << summary->ran << "/" << todo.size()
-                  << " run (" << summary->skipped << " resumed, " << summary->failed
-                  << " failed): point " << p.index << " " << (status.ok() ? "ok" : "FAILED")
-                  << (status.ok() ? "" : ": " + status.message()) << "\n";
-      }
+  // The project's one worker pool; a point is one work item.
+  ParallelFor(todo.size(), options.jobs, [&](std::size_t i) {
+    const SweepPoint& p = *todo[i];
+    const std::string artifacts = options.out_dir + "/points/" + p.hash;
+    PointMetrics metrics;
+    const auto t0 = std::chrono::steady_clock::now();
+    Status status = MakeDirectories(artifacts);
+    if (status.ok()) status = runner(config, p, artifacts, &metrics);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const Status written = WriteFileAtomically(
+        PointFilePath(options.out_dir, p), PointJson(config, p, options, status, metrics, seconds));
+    std::lock_guard<std::mutex> lock(mutex);
+    ++summary->ran;
+    if (!status.ok()) ++summary->failed;
+    if (!written.ok() && io_error.ok()) io_error = written;
+    if (options.show_progress) {
+      std::cerr << "[sweep " << config.name << "] " << summary->ran << "/" << todo.size()
+                << " run (" << summary->skipped << " resumed, " << summary->failed
+                << " failed): point " << p.index << " " << (status.ok() ? "ok" : "FAILED")
+                << (status.ok() ? "" : ": " + status.message()) << "\n";
     }
-  };
-  std::vector<std::thread> threads;
-  const int n = std::min<int>(options.jobs, std::max<std::size_t>(1, todo.size()));
-  for (int t = 0; t < n; ++t) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
+  });
   return io_error;
 }
 

@@ -20,6 +20,11 @@ struct GaussLegendreRule {
 // cached (thread-safe).
 const GaussLegendreRule& GaussLegendre(int n);
 
+// The n-point rule mapped to [0, 1]: nodes (1 + x) / 2, weights w / 2
+// (summing to 1). The per-span integrals use it: the energies
+// (problems/span_energy_residual.h) and the blend's fairing term.
+const GaussLegendreRule& GaussLegendreUnit(int n);
+
 // Integral of f over [a, b] with the n-point rule mapped affinely.
 template <typename F>
 double IntegrateGaussLegendre(const F& f, double a, double b, int n) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "geometry/cubic_degree.h"
+
 namespace tpfit {
 
 BSplineCurve BSplineFromControlPoints(const std::vector<Eigen::Vector3d>& control_points,
@@ -21,7 +23,7 @@ BSplineCurve BezierCircle(double radius_mm, int segments) {
   const double theta = 2 * M_PI / segments;
   const double handle = 4.0 / 3.0 * std::tan(theta / 4) * radius_mm;
   BSplineCurve c;
-  c.degree = 3;
+  c.degree = kCubicDegree;
   const auto on_circle = [radius_mm](double a) {
     return Eigen::Vector3d(radius_mm * std::cos(a), radius_mm * std::sin(a), 0);
   };
@@ -42,7 +44,7 @@ BSplineCurve BezierCircle(double radius_mm, int segments) {
 
 BSplineCurve WavyTestCurve() {
   BSplineCurve c;
-  c.degree = 3;
+  c.degree = kCubicDegree;
   c.control_points = {{0, 0, 0},  {2, 3, 0.5},  {5, 2, 1},  {7, -1, 0.5}, {9, 0, -1},
                       {10, 3, 0}, {12, 4, 1.5}, {15, 2, 2}, {17, 0, 1}};
   c.knots = {0, 0, 0, 0, 0.1, 0.3, 0.45, 0.6, 0.8, 1, 1, 1, 1};

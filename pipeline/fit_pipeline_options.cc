@@ -1,6 +1,9 @@
 #include "pipeline/fit_pipeline_options.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "pipeline/fitter_factory.h"
 
 namespace tpfit {
 
@@ -51,11 +54,21 @@ bool FitPipelineOptions::IsValid(std::string* why) const {
   }
   if (threads < 0) return fail("threads must be >= 0");
   if (soft_break_tangent_window < 0) return fail("soft_break_tangent_window must be >= 0");
-  if (fitter != "ceres" && fitter != "occ-bsc" && fitter != "occ-p2b" && fitter != "occ-var") {
-    return fail("unknown fitter '" + fitter + "'");
+  const std::vector<std::string> fitters = FitterNames();
+  if (std::find(fitters.begin(), fitters.end(), fitter) == fitters.end()) {
+    return fail("unknown fitter '" + fitter + "' (not built in)");
   }
-  return preprocess.IsValid(why) && prefit.fit.IsValid(why) && c2_fit.IsValid(why) &&
-         blend.IsValid(why);
+  // A nested struct's message gets its struct path, so it names the option
+  // key of experiments/fit_option_table.cc.
+  const auto nested = [why](bool ok, const char* path) {
+    if (!ok && why != nullptr) *why = path + *why;
+    return ok;
+  };
+  return nested(preprocess.hbp.IsValid(why), "preprocess.hbp.") &&
+         nested(preprocess.subsections.IsValid(why), "preprocess.subsections.") &&
+         nested(preprocess.smoothing.IsValid(why), "preprocess.smoothing.") &&
+         nested(prefit.fit.IsValid(why), "prefit.fit.") && nested(c2_fit.IsValid(why), "c2_fit.") &&
+         nested(blend.IsValid(why), "blend.");
 }
 
 }  // namespace tpfit

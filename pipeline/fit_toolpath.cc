@@ -14,7 +14,7 @@ namespace tpfit {
 ToolPathFitResult FitToolPath(const ToolPath& toolpath, const FitPipelineOptions& options,
                               const FitProgressFn& progress) {
   std::string why;
-  CHECK(options.IsValid(&why)) << why;
+  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary
   const auto t0 = std::chrono::steady_clock::now();
   const std::unique_ptr<CurveFitter> fitter = MakeFitter(options.fitter, options.c2_fit);
   CHECK(fitter != nullptr) << "fitter " << options.fitter << " is not built in";

@@ -57,7 +57,7 @@ HbpResult IdentifyHardBreaks(const std::vector<Eigen::Vector3d>& points,
                              const std::vector<double>& feed_mm_per_min,
                              const HbpOptions& options) {
   std::string why;
-  CHECK(options.IsValid(&why)) << why;
+  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary
   CHECK(feed_mm_per_min.empty() || feed_mm_per_min.size() + 1 == points.size());
   HbpResult r;
   if (points.empty()) return r;

@@ -20,7 +20,7 @@ double SecondsSince(std::chrono::steady_clock::time_point t0) {
 
 PreprocessedRun PreprocessRun(const G1Run& run, const PreprocessOptions& options) {
   std::string why;
-  CHECK(options.IsValid(&why)) << why;
+  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary
   PreprocessedRun out;
   PreprocessStats& st = out.stats;
   st.num_original_points = run.points_mm.size();

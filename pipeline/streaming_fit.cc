@@ -71,8 +71,8 @@ Status FitProgramInWindows(const Program& program, const FitPipelineOptions& opt
                            const WindowedFitOptions& windowed, WindowedFitResult* result,
                            const FitProgressFn& progress) {
   std::string why;
-  CHECK(options.IsValid(&why)) << why;
-  CHECK(windowed.IsValid(&why)) << why;
+  DCHECK(options.IsValid(&why)) << why;   // validated at the boundary
+  DCHECK(windowed.IsValid(&why)) << why;  // validated at the boundary
   const auto t0 = std::chrono::steady_clock::now();
   *result = WindowedFitResult();
   const std::vector<G1Run>& runs = program.toolpath.runs;

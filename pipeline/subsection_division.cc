@@ -20,7 +20,7 @@ std::vector<Subsection> DivideIntoSubsections(const std::vector<std::size_t>& hb
                                               const std::vector<double>& compound,
                                               const SubsectionOptions& options) {
   std::string why;
-  CHECK(options.IsValid(&why)) << why;
+  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary
   std::vector<Subsection> out;
   if (compound.size() < 2) return out;
   CHECK_GE(hbp_positions.size(), 2u);

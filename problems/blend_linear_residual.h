@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "geometry/bspline_kernel.h"
+#include "geometry/cubic_degree.h"
 #include "problems/blend_control_layout.h"
 
 namespace tpfit {
@@ -41,16 +42,15 @@ class BlendLinearResidual final : public ceres::CostFunction {
   static BlendLinearResidual* Create(const BlendControlLayout& layout,
                                      const std::vector<double>& knots, double u, int derivative,
                                      const Eigen::Vector3d& target, double scale) {
-    constexpr int kDegree = 3;
-    const int span = FindSpan(knots, kDegree, u);
-    double ders[(kDegree + 1) * (kDegree + 1)];
-    BasisFunctionDerivatives(knots, kDegree, span, u, derivative, ders);
+    const int span = FindSpan(knots, kCubicDegree, u);
+    double ders[(kCubicDegree + 1) * (kCubicDegree + 1)];
+    BasisFunctionDerivatives(knots, kCubicDegree, span, u, derivative, ders);
     std::vector<double> weights(layout.NumControlPoints(), 0.0);
-    for (int j = 0; j <= kDegree; ++j) {
-      weights[span - kDegree + j] = ders[derivative * (kDegree + 1) + j];
+    for (int j = 0; j <= kCubicDegree; ++j) {
+      weights[span - kCubicDegree + j] = ders[derivative * (kCubicDegree + 1) + j];
     }
-    return new BlendLinearResidual(layout.Terms(weights, span - kDegree, kDegree + 1), target,
-                                   scale);
+    return new BlendLinearResidual(layout.Terms(weights, span - kCubicDegree, kCubicDegree + 1),
+                                   target, scale);
   }
 
   // The blocks this residual reads, in order: pass to AddResidualBlock.

@@ -29,11 +29,9 @@
 #include <vector>
 
 #include "geometry/bspline_kernel.h"
+#include "geometry/cubic_degree.h"
 
 namespace tpfit {
-
-constexpr int kCubicDegree = 3;
-constexpr int kCubicOrder = kCubicDegree + 1;  // control points per span
 
 class FixedParameterDataResidual final : public ceres::SizedCostFunction<3, 3, 3, 3, 3> {
  public:

@@ -22,23 +22,12 @@
 #include <vector>
 
 #include "geometry/bspline_kernel.h"
+#include "geometry/gauss_legendre.h"
 #include "problems/data_residual.h"
 
 namespace tpfit {
 
 constexpr int kEnergyQuadraturePoints = 3;
-
-// Gauss-Legendre nodes and weights on [0, 1] (weights sum to 1).
-inline const std::array<double, kEnergyQuadraturePoints>& EnergyQuadratureNodes() {
-  static const std::array<double, kEnergyQuadraturePoints> nodes = {
-      0.5 - std::sqrt(15.0) / 10.0, 0.5, 0.5 + std::sqrt(15.0) / 10.0};
-  return nodes;
-}
-inline const std::array<double, kEnergyQuadraturePoints>& EnergyQuadratureWeights() {
-  static const std::array<double, kEnergyQuadraturePoints> weights = {5.0 / 18.0, 8.0 / 18.0,
-                                                                      5.0 / 18.0};
-  return weights;
-}
 
 template <int kOrder>
 class SpanDerivativeEnergyResidual final
@@ -51,10 +40,11 @@ class SpanDerivativeEnergyResidual final
     const double lo = knots[span];
     const double h = knots[span + 1] - lo;
     std::array<double, (kOrder + 1) * kCubicOrder> ders;
+    const GaussLegendreRule& rule = GaussLegendreUnit(kEnergyQuadraturePoints);
     for (int g = 0; g < kEnergyQuadraturePoints; ++g) {
-      const double u = lo + h * EnergyQuadratureNodes()[g];
+      const double u = lo + h * rule.nodes[g];
       BasisFunctionDerivatives(knots, kCubicDegree, span, u, kOrder, ders.data());
-      const double scale = std::sqrt(weight * EnergyQuadratureWeights()[g] * h);
+      const double scale = std::sqrt(weight * rule.weights[g] * h);
       for (int j = 0; j < kCubicOrder; ++j) {
         coefficients_[g][j] = scale * ders[kOrder * kCubicOrder + j];
       }

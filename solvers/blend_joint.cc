@@ -49,7 +49,7 @@ struct Attempt {
 BlendResult BlendJoint(const BlendOptions& options, const BlendJointInput& in) {
   const auto clock_start = std::chrono::steady_clock::now();
   std::string why;
-  CHECK(options.IsValid(&why)) << why;
+  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary
   CHECK_GE(in.left_points.size(), 2u);
   CHECK_GE(in.right_points.size(), 2u);
   BlendResult result;

@@ -10,7 +10,7 @@ const char* BlendConstraintMethodName(BlendConstraintMethod method) {
     case BlendConstraintMethod::kPenalty:
       return "penalty";
     case BlendConstraintMethod::kAugmentedLagrangian:
-      return "augmented-lagrangian";
+      return "augmented_lagrangian";
   }
   return "unknown";
 }
@@ -23,14 +23,7 @@ bool BlendOptions::IsValid(std::string* why) const {
   if (!non_negative(joint_weight)) out << "joint_weight must be >= 0; ";
   if (!non_negative(data_weight)) out << "data_weight must be >= 0; ";
   if (!non_negative(bend_weight)) out << "bend_weight must be >= 0; ";
-  if (!positive(initial_penalty_weight)) out << "initial_penalty_weight must be > 0; ";
-  if (!(std::isfinite(penalty_growth) && penalty_growth > 1.0)) {
-    out << "penalty_growth must be > 1, got " << penalty_growth << "; ";
-  }
-  if (!(al_required_decrease > 0.0 && al_required_decrease < 1.0)) {
-    out << "al_required_decrease must be in (0, 1); ";
-  }
-  if (max_outer_iterations < 1) out << "max_outer_iterations must be >= 1; ";
+  if (std::string w; !schedule.IsValid(&w)) out << "schedule." << w << "; ";
   if (!positive(curvature_relative_tolerance)) out << "curvature_relative_tolerance must be > 0; ";
   if (!positive(curvature_floor_per_mm)) out << "curvature_floor_per_mm must be > 0; ";
   if (max_inner_iterations < 1) out << "max_inner_iterations must be >= 1; ";

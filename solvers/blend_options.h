@@ -5,16 +5,18 @@
 
 #include <string>
 
+#include "solvers/penalty_outer_loop.h"
+
 namespace tpfit {
 
 enum class BlendConstraintMethod {
   // Quadratic penalty on the curvature-vector mismatch, weight multiplied by
-  // penalty_growth after every outer iteration.
+  // schedule.growth after every outer iteration.
   kPenalty,
   // Augmented Lagrangian: the same quadratic term shifted by a multiplier
-  // estimate, updated after every outer iteration (lambda += mu c); the
+  // estimate, updated after every outer iteration (lambda += w c); the
   // weight grows only when the violation did not shrink by
-  // al_required_decrease.
+  // schedule.required_decrease.
   kAugmentedLagrangian,
 };
 
@@ -34,16 +36,10 @@ struct BlendOptions {
   double bend_weight = 1e-6;
 
   BlendConstraintMethod constraint_method = BlendConstraintMethod::kAugmentedLagrangian;
-  // Weight mu of the first outer iteration on |L (kN_blend - kN_target)|^2,
-  // L = blend chord in mm (dimensionless).
-  double initial_penalty_weight = 1e2;
-  // Factor applied to mu when it grows (> 1).
-  double penalty_growth = 10.0;
-  // AL only: mu grows when the violation is above this fraction of the
-  // previous one (0 < fraction < 1).
-  double al_required_decrease = 0.25;
-  // Outer iterations (Ceres solves) per blend attempt.
-  int max_outer_iterations = 8;
+  // The outer loop: the weight w on |L (kN_blend - kN_target)|^2, L = blend
+  // chord in mm (dimensionless), from 1e2, x10 when it grows, capped at
+  // 1e14; 8 outer iterations (Ceres solves) per blend attempt.
+  PenaltySchedule schedule{1e2, 10.0, 1e14, 0.25, 8};
   // Stop the outer loop when the relative curvature-vector difference at both
   // ends is below this (dimensionless, see curvature_floor_per_mm).
   double curvature_relative_tolerance = 1e-7;

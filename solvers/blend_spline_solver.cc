@@ -9,6 +9,8 @@
 #include <memory>
 #include <sstream>
 
+#include "geometry/cubic_degree.h"
+#include "geometry/gauss_legendre.h"
 #include "problems/blend_control_layout.h"
 #include "problems/blend_curvature_residual.h"
 #include "problems/blend_linear_residual.h"
@@ -16,13 +18,10 @@
 namespace tpfit {
 namespace {
 
-constexpr int kDegree = 3;
 constexpr double kUnitLengthTolerance = 1e-9;
 
-// Gauss-Legendre nodes / weights on [0, 1] for the quartic |C''|^2 of a span.
+// Gauss-Legendre points per span for the quartic |C''|^2 (exact).
 constexpr int kBendPoints = 3;
-const double kBendNodes[kBendPoints] = {0.5 - 0.3872983346207417, 0.5, 0.5 + 0.3872983346207417};
-const double kBendWeights[kBendPoints] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
 
 // Start values: control points sampled at the Greville abscissae from the
 // cubic Hermite curve with end tangents of length |chord| (a smooth guess on
@@ -69,15 +68,15 @@ std::vector<double> DataParameters(const BlendSplineInput& in) {
 
 BlendSplineSolution SolveBlendSpline(const BlendOptions& options, const BlendSplineInput& in) {
   std::string why;
-  CHECK(options.IsValid(&why)) << why;
+  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary
   CHECK_NEAR(in.start.unit_tangent.norm(), 1.0, kUnitLengthTolerance);
   CHECK_NEAR(in.end.unit_tangent.norm(), 1.0, kUnitLengthTolerance);
   const double chord_mm = (in.end.point_mm - in.start.point_mm).norm();
   CHECK_GT(chord_mm, 0.0) << "blend ends coincide";
   CHECK_GT(in.tolerance_mm, 0.0);
 
-  const int n = options.num_spans + kDegree;
-  const std::vector<double> knots = ClampedUniformKnots(n, kDegree);
+  const int n = options.num_spans + kCubicDegree;
+  const std::vector<double> knots = ClampedUniformKnots(n, kCubicDegree);
   const BlendControlLayout layout(n, in.start.unit_tangent, in.end.unit_tangent);
   const double min_length_mm = options.min_tangent_length_fraction * chord_mm;
   BlendBlocks blocks = InitialBlocks(in, knots, n, chord_mm, min_length_mm);
@@ -117,12 +116,12 @@ BlendSplineSolution SolveBlendSpline(const BlendOptions& options, const BlendSpl
                                            std::sqrt(w) / in.tolerance_mm));
   }
   if (options.bend_weight > 0.0) {
-    for (int span = kDegree; span < n; ++span) {
+    const GaussLegendreRule& rule = GaussLegendreUnit(kBendPoints);
+    for (int span = kCubicDegree; span < n; ++span) {
       const double h = knots[span + 1] - knots[span];
       for (int g = 0; g < kBendPoints; ++g) {
-        const double scale =
-            std::sqrt(options.bend_weight * kBendWeights[g] * h) / in.tolerance_mm;
-        add_linear(BlendLinearResidual::Create(layout, knots, knots[span] + h * kBendNodes[g], 2,
+        const double scale = std::sqrt(options.bend_weight * rule.weights[g] * h) / in.tolerance_mm;
+        add_linear(BlendLinearResidual::Create(layout, knots, knots[span] + h * rule.nodes[g], 2,
                                                Eigen::Vector3d::Zero(), scale));
       }
     }
@@ -151,47 +150,39 @@ BlendSplineSolution SolveBlendSpline(const BlendOptions& options, const BlendSpl
   solver.parameter_tolerance = 1e-14;
 
   BlendSplineSolution out;
-  out.curve.degree = kDegree;
+  out.curve.degree = kCubicDegree;
   out.curve.knots = knots;
   const bool al = options.constraint_method == BlendConstraintMethod::kAugmentedLagrangian;
-  double mu = options.initial_penalty_weight;
-  // Multipliers of c = L (kN - K), dimensionless.
+  // Multipliers of c = L (kN - K), dimensionless; end states of the last solve.
   Eigen::Vector3d lambda_start = Eigen::Vector3d::Zero(), lambda_end = Eigen::Vector3d::Zero();
-  double previous_violation = std::numeric_limits<double>::infinity();
-  for (int outer = 0; outer < options.max_outer_iterations; ++outer) {
-    const double shift = al ? 1.0 / (mu * chord_mm) : 0.0;
-    start_condition.sqrt_weight = end_condition.sqrt_weight = std::sqrt(mu);
-    start_condition.target_per_mm = in.start.curvature_per_mm - shift * lambda_start;
-    end_condition.target_per_mm = in.end.curvature_per_mm - shift * lambda_end;
-    ceres::Solver::Summary summary;
-    ceres::Solve(solver, &problem, &summary);
-    VLOG(2) << summary.FullReport();
-    out.inner_iterations += static_cast<int>(summary.iterations.size());
-    ++out.outer_iterations;
-
-    out.curve.control_points = layout.ControlPoints(blocks);
-    const CurveState s = CurveStateAt(out.curve, 0.0);
-    const CurveState e = CurveStateAt(out.curve, 1.0);
-    const double floor = options.curvature_floor_per_mm;
-    out.violation =
-        std::max(RelativeCurvatureDifference(s.curvature_per_mm, in.start.curvature_per_mm, floor),
-                 RelativeCurvatureDifference(e.curvature_per_mm, in.end.curvature_per_mm, floor));
-    out.violation_history.push_back(out.violation);
-    if (out.violation <= options.curvature_relative_tolerance) {
-      out.converged = true;
-      break;
-    }
-    if (al) {
-      lambda_start += mu * chord_mm * (s.curvature_per_mm - in.start.curvature_per_mm);
-      lambda_end += mu * chord_mm * (e.curvature_per_mm - in.end.curvature_per_mm);
-      if (out.violation > options.al_required_decrease * previous_violation) {
-        mu *= options.penalty_growth;
-      }
-    } else {
-      mu *= options.penalty_growth;
-    }
-    previous_violation = out.violation;
-  }
+  CurveState s, e;
+  const OuterLoopResult loop = RunPenaltyOuterLoop(
+      al, options.schedule,
+      [&](double weight) {
+        const double shift = al ? 1.0 / (weight * chord_mm) : 0.0;
+        start_condition.sqrt_weight = end_condition.sqrt_weight = std::sqrt(weight);
+        start_condition.target_per_mm = in.start.curvature_per_mm - shift * lambda_start;
+        end_condition.target_per_mm = in.end.curvature_per_mm - shift * lambda_end;
+        ceres::Solver::Summary summary;
+        ceres::Solve(solver, &problem, &summary);
+        VLOG(2) << summary.FullReport();
+        out.inner_iterations += static_cast<int>(summary.iterations.size());
+        out.curve.control_points = layout.ControlPoints(blocks);
+        s = CurveStateAt(out.curve, 0.0);
+        e = CurveStateAt(out.curve, 1.0);
+        const double floor = options.curvature_floor_per_mm;
+        out.violation = std::max(
+            RelativeCurvatureDifference(s.curvature_per_mm, in.start.curvature_per_mm, floor),
+            RelativeCurvatureDifference(e.curvature_per_mm, in.end.curvature_per_mm, floor));
+        out.violation_history.push_back(out.violation);
+        return OuterStep{out.violation, out.violation <= options.curvature_relative_tolerance};
+      },
+      [&](double weight) {
+        lambda_start += weight * chord_mm * (s.curvature_per_mm - in.start.curvature_per_mm);
+        lambda_end += weight * chord_mm * (e.curvature_per_mm - in.end.curvature_per_mm);
+      });
+  out.outer_iterations = loop.iterations;
+  out.converged = loop.converged;
   std::ostringstream msg;
   msg << BlendConstraintMethodName(options.constraint_method) << ": " << out.outer_iterations
       << " outer iterations, curvature violation " << out.violation

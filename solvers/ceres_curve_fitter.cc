@@ -6,14 +6,13 @@
 #include <sstream>
 
 #include "geometry/bspline_kernel.h"
+#include "geometry/cubic_degree.h"
 #include "solvers/energy_weight_scaling.h"
 #include "solvers/foot_point_parameters.h"
 #include "solvers/knot_vector.h"
 
 namespace tpfit {
 namespace {
-
-constexpr int kDegree = 3;
 
 std::vector<double> GlobalKnots(KnotStrategy strategy, const std::vector<double>& parameters,
                                 int num_control_points) {
@@ -30,7 +29,7 @@ std::vector<double> RefinedKnots(const CeresCurveFitterOptions& options,
   std::vector<double> worst_r;
   for (std::size_t i = 0; i < fit.residuals_mm.size(); ++i) {
     if (fit.residuals_mm[i] <= tolerance_mm) continue;
-    const int s = FindSpan(knots, kDegree, fit.parameters[i]);
+    const int s = FindSpan(knots, kCubicDegree, fit.parameters[i]);
     const auto it = std::find(spans.begin(), spans.end(), s);
     if (it == spans.end()) {
       spans.push_back(s);
@@ -72,8 +71,8 @@ bool CeresCurveFitterOptions::IsValid(std::string* why) const {
     return false;
   };
   std::string fit_why;
-  if (!fit.IsValid(&fit_why)) return fail("fit: " + fit_why);
-  if (initial_control_points < kDegree + 1) return fail("initial_control_points < 4");
+  if (!fit.IsValid(&fit_why)) return fail("fit." + fit_why);
+  if (initial_control_points < kCubicDegree + 1) return fail("initial_control_points < 4");
   if (max_control_points < initial_control_points) {
     return fail("max_control_points < initial_control_points");
   }
@@ -149,7 +148,7 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
       const int grown = std::max(num_cp + 1, static_cast<int>(std::ceil(num_cp * options_.growth_factor)));
       next = GlobalKnots(options_.knot_strategy, chord_parameters, grown);
     }
-    const int next_cp = static_cast<int>(next.size()) - kDegree - 1;
+    const int next_cp = static_cast<int>(next.size()) - kCubicDegree - 1;
     const int cap = request.max_control_points > 0
                         ? std::min(request.max_control_points, options_.max_control_points)
                         : options_.max_control_points;

@@ -21,7 +21,7 @@ bool ControlPointFitOptions::IsValid(std::string* why) const {
     return fail("min_round_improvement must be in [0, 1)");
   }
   std::string projection_why;
-  if (!projection.IsValid(&projection_why)) return fail("projection: " + projection_why);
+  if (!projection.IsValid(&projection_why)) return fail("projection." + projection_why);
   if (auto_dense_max_control_points < 4) return fail("auto_dense_max_control_points < 4");
   if (fixed_parameter_max_iterations < 1) return fail("fixed_parameter_max_iterations < 1");
   if (free_parameter_max_iterations < 1) return fail("free_parameter_max_iterations < 1");

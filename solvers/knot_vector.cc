@@ -4,31 +4,31 @@
 #include <cmath>
 
 #include "geometry/bspline_curve.h"
+#include "geometry/cubic_degree.h"
 #include "glog/logging.h"
 
 namespace tpfit {
 namespace {
-constexpr int kDegree = 3;
 // Interior knots closer than this (unit of u) count as repeated.
 constexpr double kMinKnotGap = 1e-12;
 }  // namespace
 
 std::vector<double> UniformCubicKnots(int num_control_points) {
-  CHECK_GE(num_control_points, kDegree + 1);
-  return ClampedUniformKnots(num_control_points, kDegree);
+  CHECK_GE(num_control_points, kCubicDegree + 1);
+  return ClampedUniformKnots(num_control_points, kCubicDegree);
 }
 
 std::vector<double> AveragingCubicKnots(const std::vector<double>& parameters,
                                         int num_control_points) {
-  CHECK_GE(num_control_points, kDegree + 1);
-  const int spans = num_control_points - kDegree;
+  CHECK_GE(num_control_points, kCubicDegree + 1);
+  const int spans = num_control_points - kCubicDegree;
   const int m = static_cast<int>(parameters.size());
   if (m < num_control_points) return UniformCubicKnots(num_control_points);
   // Interior knot j sits at fractional data index j*m/spans, interpolated
   // linearly between the neighbouring parameters (Piegl & Tiller's variant of
   // averaging for least squares).
   const double d = static_cast<double>(m) / spans;
-  std::vector<double> knots(kDegree + 1, 0.0);
+  std::vector<double> knots(kCubicDegree + 1, 0.0);
   for (int j = 1; j < spans; ++j) {
     const int i = static_cast<int>(j * d);
     const double alpha = j * d - i;
@@ -38,22 +38,22 @@ std::vector<double> AveragingCubicKnots(const std::vector<double>& parameters,
     }
     knots.push_back(value);
   }
-  for (int i = 0; i <= kDegree; ++i) knots.push_back(1.0);
+  for (int i = 0; i <= kCubicDegree; ++i) knots.push_back(1.0);
   return knots;
 }
 
 std::vector<double> DoubleInteriorKnots(const std::vector<double>& knots) {
-  CHECK_GE(knots.size(), 2u * (kDegree + 1));
+  CHECK_GE(knots.size(), 2u * (kCubicDegree + 1));
   const double lo = knots.front();
   const double hi = knots.back();
-  std::vector<double> out(kDegree + 1, lo);
-  for (std::size_t i = kDegree + 1; i + kDegree + 1 < knots.size(); ++i) {
+  std::vector<double> out(kCubicDegree + 1, lo);
+  for (std::size_t i = kCubicDegree + 1; i + kCubicDegree + 1 < knots.size(); ++i) {
     if (knots[i] > out.back()) {
       out.push_back(knots[i]);
       out.push_back(knots[i]);
     }
   }
-  for (int i = 0; i <= kDegree; ++i) out.push_back(hi);
+  for (int i = 0; i <= kCubicDegree; ++i) out.push_back(hi);
   return out;
 }
 

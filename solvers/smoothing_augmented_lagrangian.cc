@@ -2,8 +2,8 @@
 //   F(X) + lambda C (g/C) + (rho/2) C (g/C)^2
 // through the shifted residual sqrt(rho C) (g/C + lambda/rho), then
 //   lambda += rho * g/C;
-//   rho *= rho_growth when |g|/C did not drop below
-//          required_violation_decrease times its previous value.
+//   rho grows on options.schedule (solvers/penalty_outer_loop.h) when |g|/C
+//          did not drop below schedule.required_decrease times its previous value.
 // Stops when |g|/C <= constraint_tolerance and the objective changed by at
 // most objective_tolerance (relative) since the previous outer iteration.
 // F is Ceres' cost, half of f; report.multiplier is lambda for F and g/C.
@@ -23,7 +23,7 @@ namespace tpfit {
 SmoothingResult SmoothPointsAugmentedLagrangian(const SmoothingPoints& original,
                                                 const SmoothingOptions& options) {
   std::string why;
-  CHECK(options.IsValid(&why)) << why;
+  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary
   const auto start = std::chrono::steady_clock::now();
   SmoothingResult result;
   result.points = original;
@@ -41,31 +41,28 @@ SmoothingResult SmoothPointsAugmentedLagrangian(const SmoothingPoints& original,
       const Eigen::Vector3d pm = Centroid(original);
       const double c = SpreadAbout(original, pm);
       double lambda = 0.0;
-      double rho = options.initial_rho;
-      double previous_violation = std::numeric_limits<double>::infinity();
+      double h = 0.0;  // g/C of the last solve
       double previous_objective = std::numeric_limits<double>::infinity();
-      rep.usable = false;
-      while (c > 0.0 && rep.iterations < options.max_outer_iterations) {
-        const SmoothingInnerSolve s =
-            SolveSmoothingInner(original, options, rho, lambda / rho, &result.points);
-        ++rep.iterations;
-        rep.inner_iterations += s.iterations;
-        const double h = (SpreadAbout(result.points, pm) - c) / c;
-        const double f = SmoothingObjective(result.points, original, ws, wp);
-        const double violation = std::abs(h);
-        if (s.usable && violation <= options.constraint_tolerance &&
-            std::abs(f - previous_objective) <= options.objective_tolerance * std::abs(f)) {
-          rep.usable = true;
-          break;
-        }
-        lambda += rho * h;
-        if (violation > options.required_violation_decrease * previous_violation) {
-          rho = std::min(rho * options.rho_growth, options.max_rho);
-        }
-        previous_violation = violation;
-        previous_objective = f;
+      rep.usable = c == 0.0;  // nothing to constrain
+      if (c > 0.0) {
+        const OuterLoopResult loop = RunPenaltyOuterLoop(
+            /*augmented_lagrangian=*/true, options.schedule,
+            [&](double rho) {
+              const SmoothingInnerSolve s =
+                  SolveSmoothingInner(original, options, rho, lambda / rho, &result.points);
+              rep.inner_iterations += s.iterations;
+              h = (SpreadAbout(result.points, pm) - c) / c;
+              const double f = SmoothingObjective(result.points, original, ws, wp);
+              const bool converged =
+                  s.usable && std::abs(h) <= options.constraint_tolerance &&
+                  std::abs(f - previous_objective) <= options.objective_tolerance * std::abs(f);
+              previous_objective = f;
+              return OuterStep{std::abs(h), converged};
+            },
+            [&](double rho) { lambda += rho * h; });
+        rep.iterations = loop.iterations;
+        rep.usable = loop.converged;
       }
-      if (c == 0.0) rep.usable = true;
       rep.multiplier = lambda;
       rep.constraint_violation = RelativeSpreadViolation(result.points, original);
     }

@@ -62,7 +62,7 @@ constexpr int kMaxRootIterations = 200;
 SmoothingResult SmoothPointsExact(const SmoothingPoints& original,
                                   const SmoothingOptions& options) {
   std::string why;
-  CHECK(options.IsValid(&why)) << why;
+  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary
   const auto start = std::chrono::steady_clock::now();
   SmoothingResult result;
   result.points = original;

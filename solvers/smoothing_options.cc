@@ -43,13 +43,12 @@ bool SmoothingOptions::IsValid(std::string* why) const {
   if (!(StretchWeight() + ShapeWeight() > 0.0)) return fail("objective weights are all 0");
   if (!(constraint_tolerance > 0.0)) return fail("constraint_tolerance must be > 0");
   if (!(objective_tolerance > 0.0)) return fail("objective_tolerance must be > 0");
-  if (!(initial_rho > 0.0) || !(rho_growth > 1.0) || !(max_rho >= initial_rho)) {
-    return fail("need initial_rho > 0, rho_growth > 1, max_rho >= initial_rho");
+  if (max_inner_iterations < 1) return fail("max_inner_iterations must be >= 1");
+  std::string schedule_why;
+  if (!schedule.IsValid(&schedule_why)) {
+    if (why != nullptr) *why = "schedule." + schedule_why;
+    return false;
   }
-  if (!(required_violation_decrease > 0.0 && required_violation_decrease < 1.0)) {
-    return fail("required_violation_decrease must lie in (0, 1)");
-  }
-  if (max_outer_iterations < 1 || max_inner_iterations < 1) return fail("iterations must be >= 1");
   return true;
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "solvers/penalty_outer_loop.h"
+
 namespace tpfit {
 
 enum class SmoothingMethod {
@@ -42,12 +44,9 @@ struct SmoothingOptions {
   double constraint_tolerance = 1e-10;
   // AL: also require |f_k - f_{k-1}| <= objective_tolerance * |f_k|.
   double objective_tolerance = 1e-12;
-  double initial_rho = 10.0;     // first penalty weight (dimensionless, see residual)
-  double rho_growth = 10.0;      // penalty growth factor (> 1)
-  double max_rho = 1e14;         // penalty weight cap
-  // AL: grow rho when the violation did not drop below this fraction.
-  double required_violation_decrease = 0.25;
-  int max_outer_iterations = 40;  // penalty / AL outer loops
+  // Penalty / AL outer loop: the weight rho of the spread constraint
+  // (dimensionless, see the residual), its growth and cap, 40 outer loops.
+  PenaltySchedule schedule{10.0, 10.0, 1e14, 0.25, 40};
   int max_inner_iterations = 200; // Ceres iterations per inner solve
 
   bool IsValid(std::string* why) const;

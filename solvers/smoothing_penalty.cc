@@ -1,6 +1,6 @@
-// Quadratic-penalty smoothing: minimise F + (rho/2) C (g/C)^2 for
-// rho = initial_rho, initial_rho * rho_growth, ... (warm-started), until
-// |g|/C <= constraint_tolerance or rho exceeds max_rho. The penalty
+// Quadratic-penalty smoothing: minimise F + (rho/2) C (g/C)^2 for rho on
+// options.schedule (solvers/penalty_outer_loop.h; warm-started), until
+// |g|/C <= constraint_tolerance or rho exceeds the schedule's cap. The penalty
 // minimiser violates the constraint by O(1/rho), so this needs large rho;
 // report.multiplier is the implied multiplier rho * g / C of the last solve.
 
@@ -17,7 +17,7 @@ namespace tpfit {
 SmoothingResult SmoothPointsPenalty(const SmoothingPoints& original,
                                     const SmoothingOptions& options) {
   std::string why;
-  CHECK(options.IsValid(&why)) << why;
+  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary
   const auto start = std::chrono::steady_clock::now();
   SmoothingResult result;
   result.points = original;
@@ -30,20 +30,20 @@ SmoothingResult SmoothPointsPenalty(const SmoothingPoints& original,
       rep.inner_iterations = s.iterations;
       rep.usable = s.usable;
     } else {
-      rep.usable = false;
-      for (double rho = options.initial_rho; rho <= options.max_rho && rep.iterations <
-           options.max_outer_iterations; rho *= options.rho_growth) {
-        const SmoothingInnerSolve s =
-            SolveSmoothingInner(original, options, rho, 0.0, &result.points);
-        ++rep.iterations;
-        rep.inner_iterations += s.iterations;
-        rep.constraint_violation = RelativeSpreadViolation(result.points, original);
-        rep.multiplier = rho * rep.constraint_violation;
-        if (s.usable && rep.constraint_violation <= options.constraint_tolerance) {
-          rep.usable = true;
-          break;
-        }
-      }
+      const OuterLoopResult loop = RunPenaltyOuterLoop(
+          /*augmented_lagrangian=*/false, options.schedule,
+          [&](double rho) {
+            const SmoothingInnerSolve s =
+                SolveSmoothingInner(original, options, rho, 0.0, &result.points);
+            rep.inner_iterations += s.iterations;
+            rep.constraint_violation = RelativeSpreadViolation(result.points, original);
+            rep.multiplier = rho * rep.constraint_violation;
+            return OuterStep{rep.constraint_violation,
+                             s.usable && rep.constraint_violation <= options.constraint_tolerance};
+          },
+          nullptr);
+      rep.iterations = loop.iterations;
+      rep.usable = loop.converged;
     }
   }
   rep.objective = SmoothingObjective(result.points, original, options.StretchWeight(),

@@ -8,5 +8,5 @@ datasets:
   - file: ../../data/gcode/linuxcnc_cereal_vcarve_lettering.ngc
     params: {first_run: 0, num_runs: 12}
 options:
-  smoothing: {enabled: false}
+  preprocess: {smoothing: {enabled: false}}
 figures: [hbp]

@@ -9,9 +9,10 @@ datasets:
     seed: 4
     params: {amplitude_mm: 3, length_mm: 12, points: 120, noise_mm: 0.03}
 options:
-  smoothing: {form: convex, method: exact}
-  subsection: {min_points: 10, max_points: 30}
+  preprocess:
+    smoothing: {form: convex, method: exact}
+    subsections: {min_points: 10, max_points: 30}
 sweep:
   axes:
-    smoothing.mu: [0.05, 0.2, 0.5, 0.8, 0.95]
+    preprocess.smoothing.mu: [0.05, 0.2, 0.5, 0.8, 0.95]
 figures: [smoothing]

@@ -13,5 +13,5 @@ options:
 sweep:
   axes:
     fitter: [ceres, occ-var]
-    smoothing.enabled: [false, true]
+    preprocess.smoothing.enabled: [false, true]
 figures: [fit_overlay]

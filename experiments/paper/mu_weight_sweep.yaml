@@ -13,7 +13,7 @@ options:
   tolerance_mm: 0.01
 sweep:
   axes:
-    smoothing.mu: [0.3, 0.8]
-    fit.bend_weight: [0.001, 0.03, 1.0]
-    fit.torsion_weight: [0.0, 0.1]
+    preprocess.smoothing.mu: [0.3, 0.8]
+    c2_fit.fit.bend_weight: [0.001, 0.03, 1.0]
+    c2_fit.fit.torsion_weight: [0.0, 0.1]
 figures: [tradeoff]

@@ -5,14 +5,13 @@
 #include <AppDef_BSplineCompute.hxx>
 #include <Approx_ParametrizationType.hxx>
 
+#include "geometry/cubic_degree.h"
 #include "solvers/occ/occ_curve_conversion.h"
 #include "solvers/occ/occ_fit_guard.h"
 #include "solvers/occ/occ_multiline.h"
 #include "solvers/occ/occ_parametrization.h"
 
 namespace tpfit {
-
-constexpr int kCubic = 3;
 
 bool OccBSplineComputeOptions::IsValid(std::string* why) const {
   auto fail = [why](const char* w) {
@@ -21,7 +20,7 @@ bool OccBSplineComputeOptions::IsValid(std::string* why) const {
   };
   if (num_iterations < 0) return fail("num_iterations must be >= 0");
   if (!(tolerance_2d > 0.0)) return fail("tolerance_2d must be > 0");
-  if (continuity < 0 || continuity > kCubic - 1) return fail("continuity must be in 0..2");
+  if (continuity < 0 || continuity > kCubicDegree - 1) return fail("continuity must be in 0..2");
   return true;
 }
 
@@ -39,7 +38,7 @@ FitResult OccBSplineComputeFitter::Fit(const FitRequest& request) const {
     const OccEndConstraints ends = OccEndConstraintsFor(req);
     if (!ends.note.empty()) AppendFitNote(ends.note, result);
     const AppDef_MultiLine line = BuildOccMultiLine(req, ends);
-    AppDef_BSplineCompute bsc(kCubic, kCubic, req.tolerance_mm, o.tolerance_2d,
+    AppDef_BSplineCompute bsc(kCubicDegree, kCubicDegree, req.tolerance_mm, o.tolerance_2d,
                               o.num_iterations, o.cutting ? Standard_True : Standard_False,
                               ToOccParametrization(o.parametrization),
                               o.squares ? Standard_True : Standard_False);

@@ -5,14 +5,13 @@
 #include <GeomAPI_PointsToBSpline.hxx>
 #include <GeomAbs_Shape.hxx>
 
+#include "geometry/cubic_degree.h"
 #include "solvers/occ/occ_continuity.h"
 #include "solvers/occ/occ_curve_conversion.h"
 #include "solvers/occ/occ_fit_guard.h"
 
 namespace tpfit {
 namespace {
-
-constexpr int kCubic = 3;
 
 // What this method cannot honour, said rather than silently dropped.
 void NoteUnsupportedRequest(const FitRequest& req, FitResult* result) {
@@ -36,7 +35,7 @@ void NoteUnsupportedRequest(const FitRequest& req, FitResult* result) {
 }  // namespace
 
 bool OccPointsToBSplineOptions::IsValid(std::string* why) const {
-  if (continuity < 0 || continuity > kCubic - 1) {
+  if (continuity < 0 || continuity > kCubicDegree - 1) {
     if (why != nullptr) *why = "continuity must be in 0..2";
     return false;
   }
@@ -56,8 +55,8 @@ FitResult OccPointsToBSplineFitter::Fit(const FitRequest& request) const {
     std::string* failure = &out->failure;
     NoteUnsupportedRequest(req, result);
     const TColgp_Array1OfPnt points = ToOccPoints(req.points);
-    GeomAPI_PointsToBSpline p2b(points, ToOccParametrization(o.parametrization), kCubic, kCubic,
-                                ToOccContinuity(o.continuity), req.tolerance_mm);
+    GeomAPI_PointsToBSpline p2b(points, ToOccParametrization(o.parametrization), kCubicDegree,
+                                kCubicDegree, ToOccContinuity(o.continuity), req.tolerance_mm);
     if (!p2b.IsDone()) {
       *failure = "GeomAPI_PointsToBSpline not done";
       return false;

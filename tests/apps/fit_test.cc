@@ -170,9 +170,10 @@ TEST(FitCommandErrors, MissingInputAndBadTolerancesFailWithoutOutput) {
   const std::string out = (dir / "o.nc").string();
   EXPECT_EQ(RunTpfit("fit /no/such/file.nc --tolerance 0.01 -o " + out, dir / "log"), 3);
   EXPECT_NE(ReadAll(dir / "log").find("/no/such/file.nc"), std::string::npos);
-  EXPECT_EQ(RunTpfit("fit " + input + " --tolerance 0 -o " + out, dir / "log"), 2);
-  EXPECT_NE(ReadAll(dir / "log").find("--tolerance"), std::string::npos);
-  EXPECT_EQ(RunTpfit("fit " + input + " --tolerance -1 -o " + out, dir / "log"), 2);
+  // A bad option on the command line is a usage error (exit 1) naming the flag and key.
+  EXPECT_EQ(RunTpfit("fit " + input + " --tolerance 0 -o " + out, dir / "log"), 1);
+  EXPECT_NE(ReadAll(dir / "log").find("--tolerance: 'tolerance_mm'"), std::string::npos);
+  EXPECT_EQ(RunTpfit("fit " + input + " --tolerance -1 -o " + out, dir / "log"), 1);
   // A band narrower than the printed resolution cannot be met: reported.
   EXPECT_EQ(RunTpfit("fit " + input + " --tolerance 1e-6 -o " + out, dir / "log"), 2);
   EXPECT_NE(ReadAll(dir / "log").find("too small"), std::string::npos) << ReadAll(dir / "log");

@@ -63,7 +63,7 @@ datasets:
     params: {points: 50, noise_mm: 0.01}
 sweep:
   axes:
-    smoothing.mu: [0.2, 0.5, 0.8]
+    preprocess.smoothing.mu: [0.2, 0.5, 0.8]
 )";
 
 TEST_F(SweepCommand, ShardsMergedEqualTheWholeRunRowForRow) {
@@ -116,7 +116,8 @@ TEST_F(SweepCommand, RerunSkipsFinishedPoints) {
   EXPECT_NE(Slurp(dir_ / "second.log").find("0 run, 6 resumed"), std::string::npos)
       << Slurp(dir_ / "second.log");
   EXPECT_EQ(Slurp(out / "table.csv"), table);
-  EXPECT_NE(Slurp(out / "sweep.json").find("\"axes\":[\"smoothing.mu\"]"), std::string::npos);
+  EXPECT_NE(Slurp(out / "sweep.json").find("\"axes\":[\"preprocess.smoothing.mu\"]"),
+            std::string::npos);
 }
 
 TEST_F(SweepCommand, InvalidConfigFailsBeforeAnyWorkNamingTheKey) {

@@ -100,27 +100,27 @@ datasets:
 TEST_F(TinySweep, HigherMuMovesSmoothedPointsLessInTheConvexForm) {
   Table t;
   const SweepSummary s = Run(std::string("name: smooth2x2\nstage: smooth\n") + kNoisyArc + R"(
-options: {smoothing: {form: convex}}
+options: {preprocess: {smoothing: {form: convex}}}
 sweep:
   axes:
-    smoothing.method: [exact, augmented_lagrangian]
-    smoothing.mu: [0.2, 0.9]
+    preprocess.smoothing.method: [exact, augmented_lagrangian]
+    preprocess.smoothing.mu: [0.2, 0.9]
 )",
                              &t);
   EXPECT_EQ(s.ran, 4u);
   EXPECT_EQ(s.failed, 0u);
   ASSERT_EQ(t.rows.size(), 4u);
-  for (const char* col : {"index", "hash", "dataset", "status", "smoothing.method", "smoothing.mu",
-                          "mean_displacement_mm", "max_displacement_mm", "length_ratio",
-                          "max_constraint_violation", "message"}) {
+  for (const char* col : {"index", "hash", "dataset", "status", "preprocess.smoothing.method",
+                          "preprocess.smoothing.mu", "mean_displacement_mm", "max_displacement_mm",
+                          "length_ratio", "max_constraint_violation", "message"}) {
     EXPECT_NE(std::find(t.columns.begin(), t.columns.end(), col), t.columns.end()) << col;
   }
   // Rows are in plan order: method outer, mu inner.
   for (std::size_t method = 0; method < 2; ++method) {
     const std::size_t low = 2 * method, high = low + 1;
     EXPECT_EQ(t.rows[low].at("status"), "ok");
-    EXPECT_EQ(t.rows[low].at("smoothing.mu"), "0.2");
-    EXPECT_EQ(t.rows[high].at("smoothing.mu"), "0.9");
+    EXPECT_EQ(t.rows[low].at("preprocess.smoothing.mu"), "0.2");
+    EXPECT_EQ(t.rows[high].at("preprocess.smoothing.mu"), "0.9");
     EXPECT_GT(t.Number(low, "mean_displacement_mm"), 0.0);
     EXPECT_LT(t.Number(high, "mean_displacement_mm"), t.Number(low, "mean_displacement_mm"));
     // Smoothing a noisy arc shortens it; less so when the shape weighs more.
@@ -137,7 +137,7 @@ TEST_F(TinySweep, TighterToleranceNeedsMoreControlPointsAndStaysInTheBand) {
   const SweepSummary s = Run(std::string("name: fit2x2\nstage: fit\n") + kNoisyArc + R"(
 sweep:
   axes:
-    fit.bend_weight: [0.001, 0.1]
+    c2_fit.fit.bend_weight: [0.001, 0.1]
     tolerance_mm: [0.05, 0.005]
 )",
                              &t);
@@ -158,7 +158,7 @@ sweep:
 
 TEST_F(TinySweep, SecondRunResumesEveryPointAndGivesTheSameTable) {
   const std::string yaml = std::string("name: resume\nstage: smooth\n") + kNoisyArc +
-                           "sweep: {axes: {smoothing.mu: [0.3, 0.6]}}\n";
+                           "sweep: {axes: {preprocess.smoothing.mu: [0.3, 0.6]}}\n";
   Table first, second;
   EXPECT_EQ(Run(yaml, &first).ran, 2u);
   const SweepSummary again = Run(yaml, &second);
@@ -176,8 +176,8 @@ stage: preprocess
 datasets:
   - generator: line_arc
     params: {line_length_mm: 5, radius_mm: 10, angle_rad: 3, spacing_mm: 0.1}
-options: {smoothing: {enabled: false}}
-sweep: {axes: {subsection.max_points: [30, 60]}}
+options: {preprocess: {smoothing: {enabled: false}}}
+sweep: {axes: {preprocess.subsections.max_points: [30, 60]}}
 figures: [hbp]
 )",
                              &t);

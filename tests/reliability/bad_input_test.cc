@@ -132,9 +132,8 @@ TEST(BadInput, NonPositiveOrNonFiniteToleranceIsRefused) {
     const ChildResult r =
         RunTpfit({"fit", input, "--tolerance", tol, "-o", out.string()}, kTimeoutSeconds);
     ExpectCleanExit(r, tol);
-    EXPECT_NE(r.exit_code, 0);
-    EXPECT_NE(r.output.find("--tolerance must be a positive number"), std::string::npos)
-        << r.output;
+    EXPECT_EQ(r.exit_code, kExitUsage) << r.output;
+    EXPECT_NE(r.output.find("--tolerance: 'tolerance_mm'"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
   }
   fs::remove_all(dir);
@@ -195,10 +194,10 @@ TEST(BadInput, BadOptionOverridesAreRefused) {
   for (const char* set : {"no_such.key=1", "tolerance_mm=fast", "chord_share=2"}) {
     SCOPED_TRACE(set);
     const fs::path out = dir / "out.nc";
-    const ChildResult r = RunTpfit(
-        {"fit", input, "--tolerance", "0.01", "--set", set, "-o", out.string()}, kTimeoutSeconds);
+    const ChildResult r =
+        RunTpfit({"fit", input, "--set", set, "-o", out.string()}, kTimeoutSeconds);
     ExpectCleanExit(r, set);
-    EXPECT_EQ(r.exit_code, kExitInvalidInput) << r.output;
+    EXPECT_EQ(r.exit_code, kExitUsage) << r.output;
     EXPECT_FALSE(fs::exists(out));
   }
   fs::remove_all(dir);

@@ -26,7 +26,7 @@ BlendSplineInput InputOf(const BlendJointInput& joint) {
 
 TEST(BlendSplineSolver, LinearEndConditionsHoldExactlyAfterOneOuterIteration) {
   BlendOptions options;
-  options.max_outer_iterations = 1;
+  options.schedule.max_outer_iterations = 1;
   const BlendSplineInput in = InputOf(blend_test::TwoArcsWithKink());
   const BlendSplineSolution s = SolveBlendSpline(options, in);
   const G2Defect start = MeasureG2Defect(in.start, CurveStateAt(s.curve, 0.0), 1e-3);
@@ -46,7 +46,7 @@ TEST(BlendSplineSolver, AugmentedLagrangianReachesASmallerViolationThanPenalty) 
         blend_test::HelixMeetingLine()}) {
     const BlendSplineInput in = InputOf(joint);
     BlendOptions options;
-    options.max_outer_iterations = 4;
+    options.schedule.max_outer_iterations = 4;
     options.curvature_relative_tolerance = 1e-300;  // run all outer iterations
     options.constraint_method = BlendConstraintMethod::kPenalty;
     const BlendSplineSolution penalty = SolveBlendSpline(options, in);

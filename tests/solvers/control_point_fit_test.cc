@@ -2,12 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Geometry>
-
+#include "geometry/gauss_legendre.h"
 #include "geometry/point_curve_distance.h"
 #include "geometry/test_bspline_curves.h"
 #include "geometry/test_curves.h"
@@ -33,17 +33,16 @@ ControlPointFitInput InputFor(const std::vector<Eigen::Vector3d>& points,
 // integral |C''|^2 du over the curve, by 3-point Gauss-Legendre per span
 // computed here from BSplineCurve (not from the residuals under test).
 double BendIntegral(const BSplineCurve& c) {
-  static const double kNodes[3] = {0.5 - std::sqrt(0.15), 0.5, 0.5 + std::sqrt(0.15)};
-  static const double kWeights[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
   const auto breaks = c.Breakpoints();
   double sum = 0.0;
   for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
-    const double h = breaks[s + 1] - breaks[s];
-    for (int g = 0; g < 3; ++g) {
-      Eigen::Vector3d d[3];
-      c.EvaluateDerivatives(breaks[s] + h * kNodes[g], 2, d);
-      sum += kWeights[g] * h * d[2].squaredNorm();
-    }
+    sum += IntegrateGaussLegendre(
+        [&c](double u) {
+          Eigen::Vector3d d[3];
+          c.EvaluateDerivatives(u, 2, d);
+          return d[2].squaredNorm();
+        },
+        breaks[s], breaks[s + 1], 3);
   }
   return sum;
 }

@@ -1,0 +1,140 @@
+// The option registry on the command line (issue 17, issue 16 item 10):
+// flags are spellings of registry keys that count only when given, a
+// conflict or a value out of range is a usage error (exit 1, never a CHECK),
+// every verb's options reach the stage, configs are validated before any
+// work (exit 2, file:line:column), and fit.json records every key.
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <string>
+
+#include "experiments/fit_option_table.h"
+#include "tests/reliability/run_tpfit_support.h"
+
+namespace tpfit {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ChildResult;
+using testing::RunTpfit;
+
+constexpr double kTimeoutSeconds = 120.0;
+constexpr int kExitUsage = 1;
+constexpr int kExitInvalidInput = 2;
+const std::string kInput =
+    std::string(TPFIT_DATA_DIR) + "/gcode/ledfloor_fusion360_small_contour.nc";
+
+class OptionCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = testing::FreshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(OptionCli, SetToleranceIsTheToleranceThatRunsAndIsRecorded) {
+  const fs::path out = dir_ / "o.nc";
+  const ChildResult r = RunTpfit({"fit", kInput, "--set", "tolerance_mm=0.05", "-o", out.string(),
+                                  "--out", (dir_ / "report").string(), "--figures=false"},
+                                 kTimeoutSeconds);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(testing::ReadWholeFile(out).find("fit: tolerance 0.05 mm"), std::string::npos);
+  const YAML::Node report = YAML::LoadFile((dir_ / "report" / "fit.json").string());
+  EXPECT_EQ(report["tolerance_mm"].as<double>(), 0.05);
+  // fit.json records every key of the registry, with the value that ran.
+  FitPipelineOptions expected;
+  expected.tolerance_mm = 0.05;
+  const YAML::Node options = report["options"];
+  EXPECT_EQ(options.size(), FitOptionBindings().size());
+  for (const auto& [key, value] : FitOptionValues(expected)) {
+    ASSERT_TRUE(options[key]) << key;
+    OptionValue recorded;
+    ASSERT_TRUE(ParseOptionValue(key, options[key].Scalar(), &recorded).ok()) << key;
+    EXPECT_EQ(recorded, value) << key;
+  }
+}
+
+TEST_F(OptionCli, FlagAndSetOfOneKeyIsAUsageError) {
+  const fs::path out = dir_ / "o.nc";
+  for (const std::string verb : {"fit", "compare"}) {
+    const ChildResult r = RunTpfit({verb, kInput, "--tolerance", "0.01", "--set",
+                                    "tolerance_mm=0.05", "--methods", "ceres", "-o", out.string()},
+                                   kTimeoutSeconds);
+    EXPECT_EQ(r.exit_code, kExitUsage) << r.output;
+    EXPECT_NE(r.output.find("--tolerance and --set tolerance_mm both given"), std::string::npos)
+        << r.output;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(OptionCli, NegativeThreadsAndMinRunMovesAreUsageErrors) {
+  const fs::path out = dir_ / "o.nc";
+  struct Case {
+    std::vector<std::string> args;
+    const char* message;
+  };
+  const Case cases[] = {
+      {{"fit", kInput, "--threads", "-1", "-o", out.string()}, "'threads' = -1"},
+      {{"fit", kInput, "--set", "threads=-1", "-o", out.string()}, "'threads' = -1"},
+      {{"fit", kInput, "--min_run_moves", "-1", "-o", out.string()}, "min_run_moves"},
+      {{"compare", kInput, "--methods", "ceres", "--threads", "-1"}, "'threads' = -1"},
+      {{"compare", kInput, "--methods", "ceres", "--min_run_moves", "-1"}, "min_run_moves"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args[0] + " " + c.args[2] + " " + c.args[3]);
+    const ChildResult r = RunTpfit(c.args, kTimeoutSeconds);
+    EXPECT_FALSE(r.signalled) << r.output;
+    EXPECT_EQ(r.exit_code, kExitUsage) << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(OptionCli, PreprocessTakesSetWithTheRegistryKeys) {
+  const auto hbps = [this](const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"preprocess", kInput, "--out", (dir_ / "pre").string(),
+                                     "--figures=false"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ChildResult r = RunTpfit(args, kTimeoutSeconds);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const YAML::Node summary = YAML::LoadFile((dir_ / "pre" / "summary.json").string());
+    return std::make_pair(summary["stats"]["hbps"].as<int>(),
+                          summary["options"]["preprocess.hbp.abs_angle_rad"].as<double>());
+  };
+  const auto [default_hbps, default_angle] = hbps({});
+  const auto [set_hbps, set_angle] = hbps({"--set", "preprocess.hbp.abs_angle_rad=0.05"});
+  EXPECT_EQ(default_angle, HbpOptions().abs_angle_rad);
+  EXPECT_EQ(set_angle, 0.05);
+  // A lower isAbsHBP angle makes more corners hard breaks.
+  EXPECT_GT(set_hbps, default_hbps);
+}
+
+TEST_F(OptionCli, SweepWithAnInvalidPointFailsBeforeAnyWork) {
+  const fs::path config = dir_ / "bad.yaml";
+  testing::WriteWholeFile(config,
+                          "name: bad\nstage: preprocess\ndatasets: [{generator: circle}]\n"
+                          "sweep:\n  axes:\n    preprocess.subsections.max_points: [12, 30]\n");
+  const fs::path out = dir_ / "sweep";
+  const ChildResult r = RunTpfit(
+      {"sweep", config.string(), "--out", out.string(), "--figures=false"}, kTimeoutSeconds);
+  EXPECT_EQ(r.exit_code, kExitInvalidInput) << r.output;
+  EXPECT_NE(r.output.find(config.string() + ":6:5: point 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("preprocess.subsections.max_points must be"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "work started";
+}
+
+TEST_F(OptionCli, HelpOptionsPrintsEveryKey) {
+  const ChildResult r = RunTpfit({"fit", "--help-options"}, kTimeoutSeconds);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const FitOptionBinding& b : FitOptionBindings()) {
+    EXPECT_NE(r.output.find("  " + b.spec.key + "  "), std::string::npos) << b.spec.key;
+  }
+  EXPECT_NE(r.output.find("smoothing.mu -> preprocess.smoothing.mu"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tpfit
