@@ -146,6 +146,15 @@ void AddPreprocessRows(std::vector<FitOptionBinding>* t) {
                    "Ceres iterations per inner solve"));
 }
 
+void AddBandRows(std::vector<FitOptionBinding>* t) {
+  t->push_back(Double(KEY_FIELD(band.long_segment_factor), Closed(0, 1e6),
+                      "samples on segments longer than this x the median segment; 0: none"));
+  t->push_back(Int(KEY_FIELD(band.max_refinements), Closed(0, 20),
+                   "re-fits with doubled samples where a fit leaves the band"));
+  t->push_back(Int(KEY_FIELD(band.max_samples_per_segment), Closed(1, 4096),
+                   "most data samples on one input segment"));
+}
+
 void AddFitRows(std::vector<FitOptionBinding>* t) {
   t->push_back(Bool(KEY_FIELD(prefit.enabled), "C1 pre-fit B-Spline0 on/off"));
   t->push_back(Double(KEY_FIELD(prefit.control_points_per_point), OpenLow(0, 1),
@@ -211,8 +220,6 @@ void AddBlendRows(std::vector<FitOptionBinding>* t) {
                       "least end tangent length (fraction of the chord)"));
   t->push_back(Int(KEY_FIELD(blend.inflexion_samples), Closed(2, 100000),
                    "curvature samples per piece for inflexions"));
-  t->push_back(Int(KEY_FIELD(blend.band_samples), Closed(2, 100000),
-                   "samples of the blend checked against the band"));
   t->push_back(Double(KEY_FIELD(blend.shrink_factor), Open(0, 1),
                       "half-length factor after a failed band check"));
   t->push_back(Int(KEY_FIELD(blend.max_attempts), Closed(1, 1000), "band checks before giving up"));
@@ -225,6 +232,7 @@ std::vector<FitOptionBinding> MakeBindings() {
   std::vector<FitOptionBinding> t;
   AddTopRows(&t);
   AddPreprocessRows(&t);
+  AddBandRows(&t);
   AddFitRows(&t);
   AddBlendRows(&t);
   return t;

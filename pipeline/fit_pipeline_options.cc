@@ -67,6 +67,7 @@ bool FitPipelineOptions::IsValid(std::string* why) const {
   return nested(preprocess.hbp.IsValid(why), "preprocess.hbp.") &&
          nested(preprocess.subsections.IsValid(why), "preprocess.subsections.") &&
          nested(preprocess.smoothing.IsValid(why), "preprocess.smoothing.") &&
+         band.IsValid(why) &&  // its messages name band.* already
          nested(prefit.fit.IsValid(why), "prefit.fit.") && nested(c2_fit.IsValid(why), "c2_fit.") &&
          nested(blend.IsValid(why), "blend.");
 }

@@ -127,6 +127,35 @@ TEST_F(OptionCli, SweepWithAnInvalidPointFailsBeforeAnyWork) {
   EXPECT_FALSE(fs::exists(out)) << "work started";
 }
 
+TEST_F(OptionCli, SweepSetReachesEveryPointAndMayNotContradictTheConfig) {
+  const fs::path config = dir_ / "ok.yaml";
+  testing::WriteWholeFile(config,
+                          "name: ok\nstage: preprocess\ndatasets: [{generator: circle}]\n"
+                          "sweep:\n  axes:\n    preprocess.subsections.max_points: [30, 40]\n");
+  const fs::path out = dir_ / "sweep";
+  const ChildResult clash =
+      RunTpfit({"sweep", config.string(), "--out", out.string(), "--figures=false", "--set",
+                "preprocess.subsections.max_points=50"},
+               kTimeoutSeconds);
+  EXPECT_EQ(clash.exit_code, kExitUsage) << clash.output;
+  EXPECT_FALSE(fs::exists(out));
+  const ChildResult r =
+      RunTpfit({"sweep", config.string(), "--out", out.string(), "--figures=false", "--set",
+                "preprocess.smoothing.enabled=false"},
+               kTimeoutSeconds);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  int points = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(out / "points")) {
+    if (e.path().extension() != ".json") continue;
+    ++points;
+    const YAML::Node point = YAML::LoadFile(e.path().string());
+    // The full effective set, not just the swept key.
+    EXPECT_EQ(point["options"].size(), FitOptionBindings().size());
+    EXPECT_FALSE(point["options"]["preprocess.smoothing.enabled"].as<bool>());
+  }
+  EXPECT_EQ(points, 2);
+}
+
 TEST_F(OptionCli, HelpOptionsPrintsEveryKey) {
   const ChildResult r = RunTpfit({"fit", "--help-options"}, kTimeoutSeconds);
   ASSERT_EQ(r.exit_code, 0) << r.output;
