@@ -32,6 +32,16 @@ class OptionCli : public ::testing::Test {
     dir_ = testing::FreshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
   void TearDown() override { fs::remove_all(dir_); }
+  // A preprocess sweep of a circle over max_points `values` (the axis key is
+  // on line 6, column 5).
+  fs::path WriteMaxPointsSweep(const std::string& values) const {
+    const fs::path config = dir_ / "sweep.yaml";
+    testing::WriteWholeFile(config,
+                            "name: mp\nstage: preprocess\ndatasets: [{generator: circle}]\n"
+                            "sweep:\n  axes:\n    preprocess.subsections.max_points: " +
+                                values + "\n");
+    return config;
+  }
   fs::path dir_;
 };
 
@@ -113,10 +123,7 @@ TEST_F(OptionCli, PreprocessTakesSetWithTheRegistryKeys) {
 }
 
 TEST_F(OptionCli, SweepWithAnInvalidPointFailsBeforeAnyWork) {
-  const fs::path config = dir_ / "bad.yaml";
-  testing::WriteWholeFile(config,
-                          "name: bad\nstage: preprocess\ndatasets: [{generator: circle}]\n"
-                          "sweep:\n  axes:\n    preprocess.subsections.max_points: [12, 30]\n");
+  const fs::path config = WriteMaxPointsSweep("[12, 30]");
   const fs::path out = dir_ / "sweep";
   const ChildResult r = RunTpfit(
       {"sweep", config.string(), "--out", out.string(), "--figures=false"}, kTimeoutSeconds);
@@ -128,10 +135,7 @@ TEST_F(OptionCli, SweepWithAnInvalidPointFailsBeforeAnyWork) {
 }
 
 TEST_F(OptionCli, SweepSetReachesEveryPointAndMayNotContradictTheConfig) {
-  const fs::path config = dir_ / "ok.yaml";
-  testing::WriteWholeFile(config,
-                          "name: ok\nstage: preprocess\ndatasets: [{generator: circle}]\n"
-                          "sweep:\n  axes:\n    preprocess.subsections.max_points: [30, 40]\n");
+  const fs::path config = WriteMaxPointsSweep("[30, 40]");
   const fs::path out = dir_ / "sweep";
   const ChildResult clash =
       RunTpfit({"sweep", config.string(), "--out", out.string(), "--figures=false", "--set",
