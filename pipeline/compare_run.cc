@@ -150,8 +150,8 @@ Status RunComparison(const Program& program, const FitPipelineOptions& options,
                      const CompareOptions& compare_options,
                      const std::vector<CompareMethod>& methods, ComparisonResult* result) {
   std::string why;
-  CHECK(options.IsValid(&why)) << why;
-  CHECK(compare_options.IsValid(&why)) << why;
+  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary
+  DCHECK(compare_options.IsValid(&why)) << why;
   const ToolPath& toolpath = program.toolpath;
   *result = ComparisonResult();
   result->source_name = toolpath.source_name;

@@ -1,5 +1,7 @@
 #include "solvers/ceres_curve_fitter.h"
 
+#include <glog/logging.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -92,10 +94,7 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     return r;
   };
   std::string why;
-  if (!options_.IsValid(&why)) {
-    result.message = "invalid options: " + why;
-    return finish(result);
-  }
+  DCHECK(options_.IsValid(&why)) << why;  // validated at the boundary, not per request
   if (!(request.tolerance_mm > 0.0)) {
     result.message = "tolerance_mm must be > 0";
     return finish(result);

@@ -197,10 +197,7 @@ ControlPointFitOutput FitControlPoints(const ControlPointFitOptions& options,
                                        const ControlPointFitInput& input) {
   ControlPointFitOutput out;
   std::string why;
-  if (!options.IsValid(&why)) {
-    out.message = "invalid options: " + why;
-    return out;
-  }
+  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary, not per fit
   FitState state;
   state.options = &options;
   state.input = &input;

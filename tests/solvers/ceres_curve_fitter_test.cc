@@ -124,12 +124,18 @@ TEST(CeresCurveFitter, TwoPointsGiveTheSegmentAndCoincidentPointsFail) {
   EXPECT_FALSE(bad.message.empty());
 }
 
-TEST(CeresCurveFitter, InvalidOptionsAreReportedNotFitted) {
+// Options are validated once at the boundary (the registry, issue 17), not
+// per fit: IsValid names the bad field, with the nested struct's path.
+TEST(CeresCurveFitter, InvalidOptionsAreNamedByIsValid) {
   CeresCurveFitterOptions options;
   options.growth_factor = 1.0;
-  const FitResult r = CeresCurveFitter(options).Fit(RequestFor(CircleArc(5, 1, 10).points, 0.01));
-  EXPECT_FALSE(r.usable);
-  EXPECT_NE(r.message.find("growth_factor"), std::string::npos) << r.message;
+  std::string why;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("growth_factor"), std::string::npos) << why;
+  options = CeresCurveFitterOptions();
+  options.fit.bend_weight = -1.0;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_EQ(why.rfind("fit.bend_weight", 0), 0u) << why;
 }
 
 }  // namespace
