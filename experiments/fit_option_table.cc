@@ -5,6 +5,7 @@
 #include "experiments/fit_option_table.h"
 
 #include "pipeline/fitter_factory.h"
+#include "solvers/energy_weight_scaling.h"
 #include "solvers/solver_choice_names.h"
 
 namespace tpfit {
@@ -76,6 +77,41 @@ void AddScheduleRows(const std::string& prefix, Outer outer, std::vector<FitOpti
                    "penalty/AL outer iterations (inner solves)"));
 }
 
+// CeresCurveFitterOptions, bound under c2_fit. and span.c2_fit. alike.
+template <typename Outer>
+void AddCeresFitterRows(const std::string& prefix, Outer outer, std::vector<FitOptionBinding>* t) {
+  t->push_back(Choice(SUB_FIELD(knot_strategy),
+                      {KnotStrategy::kUniform, KnotStrategy::kAveraging, KnotStrategy::kAdaptive},
+                      KnotStrategyName, "knot vector strategy"));
+  t->push_back(Choice(SUB_FIELD(insertion),
+                      {KnotInsertion::kSpanMidpoint, KnotInsertion::kWorstPoint}, KnotInsertionName,
+                      "adaptive knots: where a knot is inserted"));
+  t->push_back(Int(SUB_FIELD(initial_control_points), Closed(4, 1000000),
+                   "control points of the first round, at most max_control_points"));
+  t->push_back(Double(SUB_FIELD(initial_control_points_per_point), Closed(0, 1),
+                      "when > 0, the first round has at least this many per data point"));
+  t->push_back(Int(SUB_FIELD(max_control_points), Closed(4, 1000000),
+                   "control point cap per fitted piece"));
+  t->push_back(Int(SUB_FIELD(max_rounds), Closed(1, 100000), "knot refinement rounds"));
+  t->push_back(Double(SUB_FIELD(growth_factor), OpenLow(1, 100),
+                      "uniform/averaging knots: control points x this per round"));
+  t->push_back(Double(SUB_FIELD(min_insertion_span_fraction), OpenHigh(0, 0.5),
+                      "worst-point insertion: nearest allowed to a span end (fraction)"));
+  t->push_back(Bool(SUB_FIELD(scale_energy_weights),
+                    "read the energy weights as dimensionless (scaled per request)"));
+  t->push_back(Choice(SUB_FIELD(weight_scaling),
+                      {EnergyWeightScaling::kLengthPowers, EnergyWeightScaling::kSimilarity},
+                      EnergyWeightScalingName, "how dimensionless weights are scaled"));
+  t->push_back(Bool(SUB_FIELD(warm_start_parameters),
+                    "each knot vector starts from the re-projected parameters"));
+  t->push_back(Bool(SUB_FIELD(stop_rounds_at_tolerance),
+                    "end a knot vector's rounds once every point is within the tolerance"));
+  AddControlPointFitRows(
+      prefix + "fit.", [outer](auto& o) -> auto& { return outer(o).fit; }, t);
+}
+
+// spline_output and printing_error_mm are not options: tpfit fit sets them
+// from the dialect.
 void AddTopRows(std::vector<FitOptionBinding>* t) {
   t->push_back(Double(KEY_FIELD(tolerance_mm), OpenLow(0, 1e3), "tolerance band half-width (mm)"));
   t->push_back(
@@ -174,27 +210,27 @@ void AddFitRows(std::vector<FitOptionBinding>* t) {
                       "k0 * L: curvature floor of the sample density (dimensionless)"));
   t->push_back(Int(KEY_FIELD(resample.density_stations_per_span), Closed(2, 10000),
                    "curvature stations per B-Spline0 span"));
-  t->push_back(Choice(KEY_FIELD(c2_fit.knot_strategy),
-                      {KnotStrategy::kUniform, KnotStrategy::kAveraging, KnotStrategy::kAdaptive},
-                      KnotStrategyName, "knot vector strategy"));
-  t->push_back(Choice(KEY_FIELD(c2_fit.insertion),
-                      {KnotInsertion::kSpanMidpoint, KnotInsertion::kWorstPoint}, KnotInsertionName,
-                      "adaptive knots: where a knot is inserted"));
-  t->push_back(Int(KEY_FIELD(c2_fit.initial_control_points), Closed(4, 1000000),
-                   "control points of the first round, at most max_control_points"));
-  t->push_back(Int(KEY_FIELD(c2_fit.max_control_points), Closed(4, 1000000),
-                   "control point cap per subsection"));
-  t->push_back(Int(KEY_FIELD(c2_fit.max_rounds), Closed(1, 100000), "knot refinement rounds"));
-  t->push_back(Double(KEY_FIELD(c2_fit.growth_factor), OpenLow(1, 100),
-                      "uniform/averaging knots: control points x this per round"));
-  t->push_back(Double(KEY_FIELD(c2_fit.min_insertion_span_fraction), OpenHigh(0, 0.5),
-                      "worst-point insertion: nearest allowed to a span end (fraction)"));
-  t->push_back(Bool(KEY_FIELD(c2_fit.scale_energy_weights),
-                    "read the energy weights as dimensionless (scaled per request)"));
-  t->push_back(Bool(KEY_FIELD(c2_fit.stop_rounds_at_tolerance),
-                    "end a knot vector's rounds once every point is within the tolerance"));
-  AddControlPointFitRows(
-      "c2_fit.fit.", [](auto& o) -> auto& { return o.c2_fit.fit; }, t);
+  AddCeresFitterRows(
+      "c2_fit.", [](auto& o) -> auto& { return o.c2_fit; }, t);
+}
+
+// The span method (method = span): corners, splitting and its own C2 fitter.
+void AddSpanRows(std::vector<FitOptionBinding>* t) {
+  t->push_back(Choice(KEY_FIELD(method), {FitMethod::kPaper, FitMethod::kSpan}, FitMethodName,
+                      "paper: the published pipeline (subsections, smoothing, pre-fit, blends); "
+                      "span: spans between real corners fitted whole"));
+  t->push_back(Double(KEY_FIELD(span.corners.abs_angle_rad), Open(0, kPi),
+                      "span method: turning angle above which a vertex may be a corner (rad)"));
+  t->push_back(Double(KEY_FIELD(span.corners.baseline_tolerances), Closed(0, 1e6),
+                      "span method: length of the wide corner test's chords (tolerances)"));
+  t->push_back(Double(KEY_FIELD(span.corners.wide_angle_fraction), OpenLow(0, 1),
+                      "span method: wide turning angle needed, fraction of abs_angle_rad"));
+  t->push_back(Int(KEY_FIELD(span.max_splits), Closed(0, 30),
+                   "span method: halvings of a span whose fit misses"));
+  t->push_back(Int(KEY_FIELD(span.min_split_points), Closed(2, 1000000),
+                   "span method: least points of each half"));
+  AddCeresFitterRows(
+      "span.c2_fit.", [](auto& o) -> auto& { return o.span.c2_fit; }, t);
 }
 
 void AddBlendRows(std::vector<FitOptionBinding>* t) {
@@ -231,6 +267,7 @@ void AddBlendRows(std::vector<FitOptionBinding>* t) {
 std::vector<FitOptionBinding> MakeBindings() {
   std::vector<FitOptionBinding> t;
   AddTopRows(&t);
+  AddSpanRows(&t);
   AddPreprocessRows(&t);
   AddBandRows(&t);
   AddFitRows(&t);
@@ -278,6 +315,18 @@ const std::vector<std::pair<std::string, std::string>>& DeprecatedFitOptionKeys(
       {"fit.max_control_points", "c2_fit.max_control_points"},
       {"blend.enabled", "blend_enabled"},
       {"blend.method", "blend.constraint_method"},
+      // The span method's first keys (main, 2026-12-18).
+      {"pipeline.method", "method"},
+      {"corners.abs_angle_rad", "span.corners.abs_angle_rad"},
+      {"corners.baseline_tolerances", "span.corners.baseline_tolerances"},
+      {"corners.wide_angle_fraction", "span.corners.wide_angle_fraction"},
+      {"span.bend_weight", "span.c2_fit.fit.bend_weight"},
+      {"span.stretch_weight", "span.c2_fit.fit.stretch_weight"},
+      {"span.torsion_weight", "span.c2_fit.fit.torsion_weight"},
+      {"span.initial_control_points_per_point", "span.c2_fit.initial_control_points_per_point"},
+      {"span.warm_start_parameters", "span.c2_fit.warm_start_parameters"},
+      {"span.knot_insertion", "span.c2_fit.insertion"},
+      {"span.knots", "span.c2_fit.knot_strategy"},
   };
   return aliases;
 }

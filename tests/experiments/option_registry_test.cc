@@ -129,6 +129,8 @@ const std::set<std::string> kCoupledKeys = {
     "blend.schedule.max_weight",
     "c2_fit.initial_control_points",  // <= max_control_points
     "c2_fit.max_control_points",
+    "span.c2_fit.initial_control_points",
+    "span.c2_fit.max_control_points",
 };
 
 TEST(OptionRegistry, RangeEndsAreValidOptions) {
