@@ -97,7 +97,10 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     return r;
   };
   std::string why;
-  DCHECK(options_.IsValid(&why)) << why;  // validated at the boundary, not per request
+  if (!options_.IsValid(&why)) {
+    result.message = "invalid options: " + why;
+    return finish(result);
+  }
   if (!(request.tolerance_mm > 0.0)) {
     result.message = "tolerance_mm must be > 0";
     return finish(result);

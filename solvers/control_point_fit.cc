@@ -197,7 +197,12 @@ ControlPointFitOutput FitControlPoints(const ControlPointFitOptions& options,
                                        const ControlPointFitInput& input) {
   ControlPointFitOutput out;
   std::string why;
-  DCHECK(options.IsValid(&why)) << why;  // validated at the boundary, not per fit
+  // Not only the boundary's options: callers pass derived ones (weights
+  // scaled per request, a target residual), so this stays a runtime check.
+  if (!options.IsValid(&why)) {
+    out.message = "invalid options: " + why;
+    return out;
+  }
   FitState state;
   state.options = &options;
   state.input = &input;

@@ -124,8 +124,18 @@ TEST(CeresCurveFitter, TwoPointsGiveTheSegmentAndCoincidentPointsFail) {
   EXPECT_FALSE(bad.message.empty());
 }
 
-// Options are validated once at the boundary (the registry, issue 17), not
-// per fit: IsValid names the bad field, with the nested struct's path.
+// Options reach the fitter validated at the boundary, or derived per
+// request; the fitter still refuses invalid ones rather than fitting.
+TEST(CeresCurveFitter, InvalidOptionsAreReportedNotFitted) {
+  CeresCurveFitterOptions options;
+  options.growth_factor = 1.0;
+  const FitResult r = CeresCurveFitter(options).Fit(RequestFor(CircleArc(5, 1, 10).points, 0.01));
+  EXPECT_FALSE(r.usable);
+  EXPECT_NE(r.message.find("growth_factor"), std::string::npos) << r.message;
+}
+
+// IsValid names the bad field with the nested struct's path (the registry
+// key below c2_fit.).
 TEST(CeresCurveFitter, InvalidOptionsAreNamedByIsValid) {
   CeresCurveFitterOptions options;
   options.growth_factor = 1.0;
