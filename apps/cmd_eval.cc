@@ -37,10 +37,7 @@ constexpr const char* kVerb = "eval";
 
 double LimitOrInfinity(double value) { return value == 0.0 ? HUGE_VAL : value; }
 
-int Fail(const Status& s) {
-  std::cerr << "tpfit eval: " << s.message() << "\n";
-  return s.ExitCode();
-}
+int Fail(const Status& s) { return apps::Fail(kVerb, s); }
 
 // The shape corners are the hard breaks (paper section 4), found with the
 // options `tpfit fit` uses by default.

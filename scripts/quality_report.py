@@ -67,7 +67,7 @@ def fit(binary, path, tol, method, work):
     t0 = time.time()
     r = subprocess.run([binary, "fit", path, "--tolerance", "%.6g" % tol, "-o", out_nc,
                         "--dialect", "sinumerik", "--out", work, "--figures=false",
-                        "--set", "pipeline.method=" + method], capture_output=True, text=True)
+                        "--set", "method=" + method], capture_output=True, text=True)
     wall = time.time() - t0
     if r.returncode != 0:
         return {"error": r.stderr.strip().splitlines()[-1] if r.stderr else "rc %d" % r.returncode}

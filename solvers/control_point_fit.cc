@@ -197,6 +197,8 @@ ControlPointFitOutput FitControlPoints(const ControlPointFitOptions& options,
                                        const ControlPointFitInput& input) {
   ControlPointFitOutput out;
   std::string why;
+  // Not only the boundary's options: callers pass derived ones (weights
+  // scaled per request, a target residual), so this stays a runtime check.
   if (!options.IsValid(&why)) {
     out.message = "invalid options: " + why;
     return out;

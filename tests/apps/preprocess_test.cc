@@ -46,8 +46,9 @@ TEST(PreprocessCommand, WritesBreaksSubsectionsSmoothedPointsAndFigures) {
   EXPECT_EQ(points.rfind("run,pos,index,x_mm", 0), 0u);
   EXPECT_GT(CountLines(hbps), 2u);  // header + at least the two ends of a run
   EXPECT_GT(CountLines(subs), 1u);
-  EXPECT_NE(json.find("\"method\":\"exact\""), std::string::npos);
-  EXPECT_NE(json.find("\"mu\":0.8"), std::string::npos);
+  // The options under their registry keys.
+  EXPECT_NE(json.find("\"preprocess.smoothing.method\":\"exact\""), std::string::npos);
+  EXPECT_NE(json.find("\"preprocess.smoothing.mu\":0.8"), std::string::npos);
   EXPECT_NE(json.find("\"unusable_smoothings\":0"), std::string::npos);
   EXPECT_GT(CountLines(Slurp(dir / "mu_sweep.csv")), 1u);
   for (const char* fig : {"preprocess_path.png", "preprocess_path.svg", "preprocess_mu.png",

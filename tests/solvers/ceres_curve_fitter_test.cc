@@ -124,12 +124,28 @@ TEST(CeresCurveFitter, TwoPointsGiveTheSegmentAndCoincidentPointsFail) {
   EXPECT_FALSE(bad.message.empty());
 }
 
+// Options reach the fitter validated at the boundary, or derived per
+// request; the fitter still refuses invalid ones rather than fitting.
 TEST(CeresCurveFitter, InvalidOptionsAreReportedNotFitted) {
   CeresCurveFitterOptions options;
   options.growth_factor = 1.0;
   const FitResult r = CeresCurveFitter(options).Fit(RequestFor(CircleArc(5, 1, 10).points, 0.01));
   EXPECT_FALSE(r.usable);
   EXPECT_NE(r.message.find("growth_factor"), std::string::npos) << r.message;
+}
+
+// IsValid names the bad field with the nested struct's path (the registry
+// key below c2_fit.).
+TEST(CeresCurveFitter, InvalidOptionsAreNamedByIsValid) {
+  CeresCurveFitterOptions options;
+  options.growth_factor = 1.0;
+  std::string why;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("growth_factor"), std::string::npos) << why;
+  options = CeresCurveFitterOptions();
+  options.fit.bend_weight = -1.0;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_EQ(why.rfind("fit.bend_weight", 0), 0u) << why;
 }
 
 }  // namespace
