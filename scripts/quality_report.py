@@ -77,7 +77,9 @@ def fit(binary, path, tol, method, work):
     eout = d["output_evaluation"]["total"]
     blocks = motion_blocks(out_nc)
     subs = max(1, t["subsections"])
-    c2 = lambda e: e.get("num_c2_discontinuities", 0) + e.get("num_knot_c2_breaks", 0)
+    # The C2 rule of the paper on the stations of both paths (same detector
+    # on both sides); knot jumps of the splines are a separate, analytic count.
+    c2 = lambda e: e.get("num_c2_discontinuities", 0)
     return {
         "spline_share": (subs - t["polyline_subsections"]) / subs,
         "moves_per_block": d["input_g1_moves"] / max(1, blocks),

@@ -14,6 +14,7 @@
 #include "io/gcode_reader.h"
 #include "pipeline/fit_pipeline_options.h"
 #include "pipeline/hbp_identification.h"
+#include "pipeline/run_fit.h"
 #include "tests/reliability/fit_output_support.h"
 
 namespace tpfit {
@@ -70,7 +71,8 @@ TEST_P(NothingLost, BlocksRunEndsHardBreaksAndLengthsSurviveTheFit) {
   // Run by run: ends, hard breaks, length.
   ASSERT_EQ(in.toolpath.runs.size(), out.toolpath.runs.size());
   const int decimals = in.units == LengthUnits::kInch ? 6 : 4;
-  const HbpOptions hbp_options = FitPipelineOptions().preprocess.hbp;
+  FitPipelineOptions fit_options;
+  fit_options.tolerance_mm = kToleranceMm;
   std::size_t hbps_checked = 0;
   double worst_excess_mm = -1e300;
   for (std::size_t k = 0; k < in.toolpath.runs.size(); ++k) {
@@ -84,9 +86,21 @@ TEST_P(NothingLost, BlocksRunEndsHardBreaksAndLengthsSurviveTheFit) {
     EXPECT_LE((a.points_mm.front() - b.points_mm.front()).norm(), eps);
     EXPECT_LE((a.points_mm.back() - b.points_mm.back()).norm(), eps);
     if (a.points_mm.size() >= 3) {
-      const HbpResult hbps = IdentifyHardBreaks(a.points_mm, a.feed_mm_per_min, hbp_options);
+      // The breaks the default method keeps exactly: the paper's HBPs, or
+      // the span method's corners, feed changes and run ends.
+      const RunPlan plan = PlanRun(a, fit_options);
+      std::vector<std::size_t> breaks = plan.pre.hbp.hbp_indices;
+      if (plan.method == FitMethod::kSpan) {
+        breaks.clear();
+        for (const RunPlan::Span& span : plan.spans) {
+          breaks.push_back(plan.pre.hbp.reduced_indices[span.first_point]);
+        }
+        if (!plan.spans.empty()) {
+          breaks.push_back(plan.pre.hbp.reduced_indices[plan.spans.back().last_point]);
+        }
+      }
       std::size_t at = 0;
-      for (std::size_t index : hbps.hbp_indices) {
+      for (std::size_t index : breaks) {
         const std::size_t found = FindVertex(b.points_mm, at, a.points_mm[index], eps);
         ASSERT_LT(found, b.points_mm.size())
             << "hard break " << index << " at (" << a.points_mm[index].transpose()
