@@ -8,5 +8,6 @@ datasets:
   - file: ../../data/gcode/linuxcnc_cereal_vcarve_lettering.ngc
     params: {first_run: 0, num_runs: 12}
 options:
+  method: paper  # the published pipeline (the default is the span method)
   preprocess: {smoothing: {enabled: false}}
 figures: [hbp]

@@ -9,6 +9,7 @@ datasets:
     seed: 4
     params: {amplitude_mm: 3, length_mm: 12, points: 120, noise_mm: 0.03}
 options:
+  method: paper  # the published pipeline (the default is the span method)
   preprocess:
     smoothing: {form: convex, method: exact}
     subsections: {min_points: 10, max_points: 30}

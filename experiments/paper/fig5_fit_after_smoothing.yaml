@@ -9,6 +9,7 @@ datasets:
     seed: 5
     params: {radius_mm: 8, angle_rad: 2.5, points: 80, noise_mm: 0.004}
 options:
+  method: paper  # the published pipeline (the default is the span method)
   tolerance_mm: 0.02
 sweep:
   axes:

@@ -6,5 +6,6 @@ stage: fit
 datasets:
   - file: ../../data/gcode/ledfloor_fusion360_small_contour.nc
 options:
+  method: paper  # the published pipeline (the default is the span method)
   tolerance_mm: 0.01
 figures: [curvature]

@@ -10,6 +10,7 @@ datasets:
   - file: ../../data/gcode/gsender_sheeptile_fusion360_pocket_parallel.nc
     params: {first_run: 0, num_runs: 2, max_moves: 400}
 options:
+  method: paper  # the published pipeline (the default is the span method)
   tolerance_mm: 0.01
 sweep:
   axes:
