@@ -53,6 +53,7 @@ struct RangeFitter {
   const CurveFitter& fitter;
   double feed = 0.0;
   SpanFitResult* out = nullptr;
+  std::size_t span_first = 0, span_last = 0;  // the span's ends (their tangents are optional)
 
   FittedPiece Piece(FittedPiece::Kind kind, BSplineCurve curve, std::size_t a,
                     std::size_t b) const {
@@ -128,7 +129,16 @@ struct RangeFitter {
     ++out->stats.subsections;
     std::string why = "fewer than 3 points";
     if (b - a >= 2) {
-      if (std::optional<BSplineCurve> c = TryFit(a, b, start_tangent, end_tangent, &why)) {
+      std::optional<BSplineCurve> c = TryFit(a, b, start_tangent, end_tangent, &why);
+      // The one-sided tangents at the span's own ends only help a free end
+      // not to curl; where they are wrong (at a cusp) the fit without them.
+      const bool own_start = a == span_first && start_tangent.has_value();
+      const bool own_end = b == span_last && end_tangent.has_value();
+      if (!c && (own_start || own_end)) {
+        c = TryFit(a, b, own_start ? std::nullopt : start_tangent,
+                   own_end ? std::nullopt : end_tangent, &why);
+      }
+      if (c) {
         ++out->stats.cubic_subsections;
         out->pieces.push_back(Piece(FittedPiece::Kind::kSubsection, std::move(*c), a, b));
         return;
@@ -189,7 +199,8 @@ std::vector<RunPlan::Span> PlanCornerSpans(const PreprocessedRun& pre, const G1R
 SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
                            const FitPipelineOptions& options, const CurveFitter& fitter) {
   SpanFitResult out;
-  RangeFitter f{plan, options, fitter, span.feed_mm_per_min, &out};
+  RangeFitter f{plan, options, fitter, span.feed_mm_per_min, &out, span.first_point,
+                span.last_point};
   // One-sided tangents at the span's ends (from its own points only): a
   // free cubic end with nothing to fair it curls within the band.
   std::optional<Eigen::Vector3d> start, end;

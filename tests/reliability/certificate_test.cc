@@ -77,7 +77,9 @@ TEST_P(Certified, HeaderAndJsonAgreeWithAnIndependentExactRecheck) {
   EXPECT_EQ(header.violations, 0);
   EXPECT_EQ(json.violations, 0);
   ASSERT_GE(header.max_deviation_mm, 0.0);
-  EXPECT_NEAR(header.max_deviation_mm, json.max_deviation_mm, 1e-6 * json.max_deviation_mm);
+  // The header prints %.6g: up to half a unit in the 6th significant digit,
+  // 5e-6 relative.
+  EXPECT_NEAR(header.max_deviation_mm, json.max_deviation_mm, 5e-6 * json.max_deviation_mm);
   EXPECT_LE(json.max_deviation_mm, kToleranceMm);
 
   Program in, out;
