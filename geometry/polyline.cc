@@ -106,4 +106,12 @@ Polyline Gather(const Polyline& points, const std::vector<std::size_t>& indices)
   return out;
 }
 
+double MedianSegmentLength(const Polyline& points) {
+  if (points.size() < 2) return 0.0;
+  std::vector<double> lengths(points.size() - 1);
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) lengths[i] = (points[i + 1] - points[i]).norm();
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  return lengths[lengths.size() / 2];
+}
+
 }  // namespace tpfit

@@ -32,6 +32,9 @@ std::vector<std::size_t> ReducePoints(const Polyline& points, double merge_dista
 // Collinear runs collapse to their two end points. Ends always kept.
 std::vector<std::size_t> SimplifyPolyline(const Polyline& points, double tolerance_mm);
 
+// Median of the segment lengths (mm); 0 for fewer than 2 points.
+double MedianSegmentLength(const Polyline& points);
+
 // Distance from p to the segment [a, b] (a == b allowed).
 double PointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                             const Eigen::Vector3d& b);

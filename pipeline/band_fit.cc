@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/curve_distance_query.h"
+#include "geometry/polyline.h"
 
 namespace tpfit {
 
@@ -47,9 +48,7 @@ SegmentSampling::SegmentSampling(const std::vector<Eigen::Vector3d>& points,
   if (pieces_.empty() || !(options.long_segment_factor > 0.0)) return;
   std::vector<double> lengths(pieces_.size());
   for (std::size_t s = 0; s < pieces_.size(); ++s) lengths[s] = (points[s + 1] - points[s]).norm();
-  std::vector<double> sorted = lengths;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double median = sorted[sorted.size() / 2];
+  const double median = MedianSegmentLength(points);
   if (!(median > 0.0)) return;
   for (std::size_t s = 0; s < pieces_.size(); ++s) {
     if (lengths[s] > options.long_segment_factor * median) {
@@ -101,6 +100,45 @@ bool SegmentSampling::RefineWhere(const BSplineCurve& curve,
     }
   }
   return changed;
+}
+
+BandFitOutcome FitInsideBand(const CurveFitter& fitter, const std::vector<Eigen::Vector3d>& points,
+                             const PolylineDistanceField& field, double tolerance_mm,
+                             const BandOptions& options,
+                             const std::optional<Eigen::Vector3d>& start_tangent,
+                             const std::optional<Eigen::Vector3d>& end_tangent) {
+  BandFitOutcome out;
+  SegmentSampling sampling(points, options);
+  const int n = static_cast<int>(points.size());
+  for (int round = 0;; ++round) {
+    FitRequest request;
+    request.points = sampling.Samples();
+    request.tolerance_mm = tolerance_mm;
+    request.start_tangent = start_tangent;
+    request.end_tangent = end_tangent;
+    request.max_control_points = std::max(4, n - 1 + static_cast<int>(sampling.NumAdded()) / 2);
+    const FitResult fit = fitter.Fit(request);
+    std::string why;
+    if (!fit.usable || fit.curve.degree < 2 || !fit.curve.IsValid(&why)) {
+      out.fit_failed = true;
+      out.fitter_message = fit.message;
+      return out;
+    }
+    out.band = MeasureBand(fit.curve, field, tolerance_mm);
+    if (out.band.Within(tolerance_mm)) {
+      out.accepted = true;
+      out.curve = fit.curve;
+      return out;
+    }
+    // More samples on the chords cannot bring the points closer.
+    out.points_off = out.band.points_mm > tolerance_mm;
+    if (out.points_off || round >= options.max_refinements ||
+        !sampling.RefineWhere(fit.curve, out.band.outside, field)) {
+      out.path_off = !out.points_off;
+      return out;
+    }
+    ++out.refinements;
+  }
 }
 
 }  // namespace tpfit

@@ -11,12 +11,14 @@
 // every span keeps data, so the Schoenberg-Whitney condition holds).
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "geometry/bspline_curve.h"
 #include "geometry/curve_polyline_bound.h"
+#include "solvers/curve_fitter.h"
 
 namespace tpfit {
 
@@ -67,5 +69,26 @@ class SegmentSampling {
   std::vector<int> pieces_;  // per segment: samples + 1
   int max_pieces_ = 1;
 };
+
+// One C2 fit of the polyline through `points` inside the band: samples on
+// long segments, then re-fits with more samples where the curve leaves the
+// band, up to options.max_refinements. The control-point cap is one less
+// than the points plus half the added samples (they stand for curve the
+// points alone did not describe).
+struct BandFitOutcome {
+  bool accepted = false;
+  BSplineCurve curve;   // when accepted
+  BandDeviation band;   // of the last curve measured
+  bool fit_failed = false;    // the fitter gave no usable spline
+  bool points_off = false;    // rejected by direction (a)
+  bool path_off = false;      // rejected by direction (b)
+  std::string fitter_message;  // when fit_failed
+  int refinements = 0;
+};
+BandFitOutcome FitInsideBand(const CurveFitter& fitter, const std::vector<Eigen::Vector3d>& points,
+                             const PolylineDistanceField& field, double tolerance_mm,
+                             const BandOptions& options,
+                             const std::optional<Eigen::Vector3d>& start_tangent,
+                             const std::optional<Eigen::Vector3d>& end_tangent);
 
 }  // namespace tpfit

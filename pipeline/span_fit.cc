@@ -6,6 +6,7 @@
 
 #include "geometry/curve_polyline_bound.h"
 #include "geometry/frenet.h"
+#include "geometry/polyline.h"
 #include "pipeline/band_fit.h"
 #include "pipeline/blend_stage.h"
 #include "pipeline/corner_breaks.h"
@@ -75,53 +76,35 @@ struct RangeFitter {
                                               plan.pre.reduced_points.begin() + b + 1);
     const double tolerance = options.FitToleranceMm();
     const PolylineDistanceField field(points);
-    SegmentSampling sampling(points, options.band);
-    const int n = static_cast<int>(points.size());
-    for (int round = 0;; ++round) {
-      FitRequest request;
-      request.points = sampling.Samples();
-      request.tolerance_mm = tolerance;
-      request.start_tangent = start_tangent;
-      request.end_tangent = end_tangent;
-      request.max_control_points =
-          std::max(4, n - 1 + static_cast<int>(sampling.NumAdded()) / 2);
-      const FitResult fit = fitter.Fit(request);
-      if (!fit.usable || fit.curve.degree < 2) {
-        *why = "fit failed (" + fit.message + ")";
-        ++out->stats.direct_rejected_fit;
-        return std::nullopt;
-      }
-      const BandDeviation band = MeasureBand(fit.curve, field, tolerance);
-      if (band.Within(tolerance)) {
-        // A curve inside a wide band can still loop or kink within it; one
-        // that turns sharper than the G01 points themselves is no gain.
-        // A curve that leaves a chord of length h by the tolerance d turns
-        // at about 8 d / h^2: that much is always allowed (h the median
-        // segment), so staying in the band never counts as sharp.
-        std::vector<double> h;
-        for (std::size_t i = 1; i < points.size(); ++i) h.push_back((points[i] - points[i - 1]).norm());
-        std::nth_element(h.begin(), h.begin() + h.size() / 2, h.end());
-        const double median = h[h.size() / 2];
-        const double band_curvature = median > 0.0 ? 8.0 * tolerance / (median * median) : 0.0;
-        const double ceiling =
-            options.span.max_curvature_ratio * PolylineCurvature(points) + band_curvature;
-        const double k = SampledMaxCurvature(fit.curve);
-        if (k <= ceiling) return fit.curve;
-        *why = "max curvature " + std::to_string(k) + " 1/mm above the points' " +
-               std::to_string(ceiling);
-        ++out->stats.span_rejected_curvature;
-        return std::nullopt;
-      }
-      const bool points_off = band.points_mm > tolerance;
-      if (points_off || round >= options.band.max_refinements ||
-          !sampling.RefineWhere(fit.curve, band.outside, field)) {
-        *why = "off by " + std::to_string(band.points_mm) + " mm (points to curve), " +
-               std::to_string(band.path_mm) + " mm (curve to polyline)";
-        ++(points_off ? out->stats.direct_rejected_points : out->stats.direct_rejected_path);
-        return std::nullopt;
-      }
-      ++out->stats.band_refinements;
+    const BandFitOutcome fit = FitInsideBand(fitter, points, field, tolerance, options.band,
+                                             start_tangent, end_tangent);
+    out->stats.band_refinements += fit.refinements;
+    if (fit.fit_failed) {
+      *why = "fit failed (" + fit.fitter_message + ")";
+      ++out->stats.direct_rejected_fit;
+      return std::nullopt;
     }
+    if (!fit.accepted) {
+      *why = "off by " + std::to_string(fit.band.points_mm) + " mm (points to curve), " +
+             std::to_string(fit.band.path_mm) + " mm (curve to polyline)";
+      ++(fit.points_off ? out->stats.direct_rejected_points : out->stats.direct_rejected_path);
+      return std::nullopt;
+    }
+    // A curve inside a wide band can still loop or kink within it; one that
+    // turns sharper than the G01 points themselves is no gain. A curve that
+    // leaves a chord of length h by the tolerance d turns at about 8 d / h^2:
+    // that much is always allowed (h the median segment), so staying in the
+    // band never counts as sharp.
+    const double median = MedianSegmentLength(points);
+    const double band_curvature = median > 0.0 ? 8.0 * tolerance / (median * median) : 0.0;
+    const double ceiling =
+        options.span.max_curvature_ratio * PolylineCurvature(points) + band_curvature;
+    const double k = SampledMaxCurvature(fit.curve);
+    if (k <= ceiling) return fit.curve;
+    *why = "max curvature " + std::to_string(k) + " 1/mm above the points' " +
+           std::to_string(ceiling);
+    ++out->stats.span_rejected_curvature;
+    return std::nullopt;
   }
 
   void FitRange(std::size_t a, std::size_t b, const std::optional<Eigen::Vector3d>& start_tangent,

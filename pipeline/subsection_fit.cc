@@ -96,37 +96,28 @@ std::string BandMessage(const char* what, const BandDeviation& d) {
          std::to_string(d.path_mm) + " mm (curve to polyline)";
 }
 
-// The direct fit of the original points with samples on long segments,
-// refined where the curve leaves the band (pipeline/band_fit.h).
+// The direct fit of the original points inside the band (pipeline/band_fit.h).
 bool FitDirectInsideBand(const FitPipelineOptions& options, const CurveFitter& c2_fitter,
                          const SubsectionFitInput& input, const PolylineDistanceField& field,
                          double tolerance, SubsectionFitResult* result) {
-  SegmentSampling sampling(input.original, options.band);
-  for (int round = 0;; ++round) {
-    const FitResult direct = c2_fitter.Fit(MakeRequest(sampling.Samples(), tolerance, input));
-    if (!direct.usable || !IsSplineCurve(direct.curve)) {
-      result->message += "direct fit failed (" + direct.message + ")";
-      result->direct_failed_fit = true;
-      return false;
-    }
-    const BandDeviation band = MeasureBand(direct.curve, field, tolerance);
-    if (band.Within(tolerance)) {
-      result->path = SubsectionFitPath::kDirect;
-      result->curve = direct.curve;
-      result->max_deviation_mm = band.points_mm;
-      result->max_path_deviation_mm = band.path_mm;
-      return true;
-    }
-    // More samples on the chords cannot bring the points closer.
-    const bool points_off = band.points_mm > tolerance;
-    if (points_off || round >= options.band.max_refinements ||
-        !sampling.RefineWhere(direct.curve, band.outside, field)) {
-      result->message += BandMessage("direct fit", band);
-      (points_off ? result->direct_failed_points : result->direct_failed_path) = true;
-      return false;
-    }
-    ++result->band_refinements;
+  const BandFitOutcome fit = FitInsideBand(c2_fitter, input.original, field, tolerance,
+                                           options.band, input.start_tangent, input.end_tangent);
+  result->band_refinements += fit.refinements;
+  if (fit.accepted) {
+    result->path = SubsectionFitPath::kDirect;
+    result->curve = fit.curve;
+    result->max_deviation_mm = fit.band.points_mm;
+    result->max_path_deviation_mm = fit.band.path_mm;
+    return true;
   }
+  if (fit.fit_failed) {
+    result->message += "direct fit failed (" + fit.fitter_message + ")";
+    result->direct_failed_fit = true;
+  } else {
+    result->message += BandMessage("direct fit", fit.band);
+    (fit.points_off ? result->direct_failed_points : result->direct_failed_path) = true;
+  }
+  return false;
 }
 
 }  // namespace
