@@ -46,6 +46,14 @@ void SplitHalf(const std::vector<Eigen::Vector3d>& b, std::vector<Eigen::Vector3
   }
 }
 
+// The piece's point at t = 1/2 (the same de Casteljau levels as SplitHalf).
+Eigen::Vector3d Midpoint(std::vector<Eigen::Vector3d> w) {
+  for (std::size_t level = 1; level < w.size(); ++level) {
+    for (std::size_t i = 0; i + level < w.size(); ++i) w[i] = 0.5 * (w[i] + w[i + 1]);
+  }
+  return w[0];
+}
+
 }  // namespace
 
 bool CurvePolylineBoundOptions::IsValid(std::string* why) const {
@@ -178,10 +186,10 @@ CurvePolylineBound PolylineDistanceField::BoundCurve(const BSplineCurve& curve,
   double proven = 0.0;
   // The lower bound: true distances at real curve points of a piece (its
   // ends are curve points; its middle is evaluated by de Casteljau).
-  const auto prove = [&](const Piece& piece, const std::vector<Eigen::Vector3d>& right_half) {
+  const auto prove = [&](const Piece& piece) {
     const std::pair<double, Eigen::Vector3d> candidates[] = {
         {piece.u0, piece.b.front()},
-        {0.5 * (piece.u0 + piece.u1), right_half.front()},
+        {0.5 * (piece.u0 + piece.u1), Midpoint(piece.b)},
         {piece.u1, piece.b.back()}};
     for (const auto& [u, p] : candidates) {
       const double d = Distance(p);
@@ -192,9 +200,7 @@ CurvePolylineBound PolylineDistanceField::BoundCurve(const BSplineCurve& curve,
     }
   };
   const auto push = [&](Piece piece) {
-    std::vector<Eigen::Vector3d> l, r;
-    SplitHalf(piece.b, &l, &r);
-    prove(piece, r);
+    prove(piece);
     piece.upper = HullBound(piece.b);
     open.push(std::move(piece));
   };
