@@ -157,6 +157,7 @@ Status RunComparison(const Program& program, const FitPipelineOptions& options,
   result->source_name = toolpath.source_name;
   result->runs_in_file = toolpath.runs.size();
   result->max_runs = compare_options.max_runs;
+  result->fit_method = options.method;
   const std::size_t last = compare_options.max_runs > 0
                                ? std::min(compare_options.max_runs, toolpath.runs.size())
                                : toolpath.runs.size();

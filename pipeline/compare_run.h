@@ -65,6 +65,7 @@ struct ComparisonResult {
   std::string source_name;
   std::size_t runs_in_file = 0;
   std::size_t max_runs = 0;                // the slice asked for (0: whole file)
+  FitMethod fit_method = FitMethod::kSpan;  // the pipeline every fitter ran in
   std::vector<std::size_t> compared_runs;  // ToolPath::runs indices
   std::size_t input_points = 0;            // over compared runs
   std::size_t subsections = 0;             // the shared subsections

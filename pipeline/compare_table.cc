@@ -102,9 +102,12 @@ std::string ComparisonMarkdown(const ComparisonResult& result, double tolerance_
   if (result.max_runs > 0 && result.max_runs < result.runs_in_file) {
     md += ", SLICE: only the first " + Count(result.max_runs) + " G1 runs of the file";
   }
+  const bool paper = result.fit_method == FitMethod::kPaper;
   md += ", " + Count(result.input_points) + " input points, " + Count(result.subsections) +
-        " subsections from one shared preprocessing (" + Num(result.preprocess_seconds) +
-        " s, not in the fit times).\n\n";
+        (paper ? " subsections" : " spans between hard breaks") +
+        " from one shared preprocessing (" + Num(result.preprocess_seconds) +
+        " s, not in the fit times), every fitter inside the " + FitMethodName(result.fit_method) +
+        " method's pipeline.\n\n";
   std::string header = "|", rule = "|";
   for (const std::string& n : ComparisonColumns()) {
     header += " " + n + " |";
