@@ -10,13 +10,11 @@
 
 #include "apps/command_registry.h"
 #include "apps/common_flags.h"
+#include "apps/shape_corners.h"
 #include "base/plot_runner.h"
 #include "evaluation/evaluation_writer.h"
-#include "base/parallel_for.h"
 #include "evaluation/path_evaluation.h"
 #include "io/gcode_reader.h"
-#include "pipeline/fit_pipeline_options.h"
-#include "pipeline/hbp_identification.h"
 
 DEFINE_double(feed_cap_mm_per_min, 10000.0,
               "eval: machine feed cap; the cycle time uses min(program feed, this)");
@@ -38,22 +36,6 @@ constexpr const char* kVerb = "eval";
 double LimitOrInfinity(double value) { return value == 0.0 ? HUGE_VAL : value; }
 
 int Fail(const Status& s) { return apps::Fail(kVerb, s); }
-
-// The shape corners are the hard breaks (paper section 4), found with the
-// options `tpfit fit` uses by default.
-std::vector<std::vector<std::size_t>> HardBreaks(const ToolPath& path, int threads) {
-  const HbpOptions hbp = FitPipelineOptions().preprocess.hbp;
-  std::vector<std::vector<std::size_t>> out(path.runs.size());
-  ParallelFor(path.runs.size(), threads, [&](std::size_t r) {
-    const G1Run& run = path.runs[r];
-    if (run.points_mm.empty()) return;
-    const bool feeds = run.feed_mm_per_min.size() + 1 == run.points_mm.size();
-    out[r] = IdentifyHardBreaks(run.points_mm, feeds ? run.feed_mm_per_min : std::vector<double>(),
-                                hbp)
-                 .hbp_indices;
-  });
-  return out;
-}
 
 int RunEval(const std::vector<std::string>& positional) {
   if (positional.size() != 1) return UsageError(kVerb, "expected one G-code FILE");
@@ -86,7 +68,7 @@ int RunEval(const std::vector<std::string>& positional) {
       std::fprintf(stderr, "tpfit eval: run %zu/%zu\n", done, total);
     }
   };
-  const std::vector<std::vector<std::size_t>> corners = HardBreaks(program.toolpath, FLAGS_threads);
+  const std::vector<std::vector<std::size_t>> corners = InputShapeCorners(program.toolpath, FLAGS_threads);
   const PathEvaluation evaluation =
       EvaluateToolPath(program.toolpath, options, limits, &corners, progress);
   if (Status s = WriteEvaluationOutputs(evaluation, out_dir); !s.ok()) return Fail(s);

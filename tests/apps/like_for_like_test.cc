@@ -116,4 +116,39 @@ TEST(LikeForLikeCommand, CircleHasOneCurvatureAsG01AsSplineAndAsPrintedChords) {
   std::filesystem::remove_all(dir);
 }
 
+// The input side of `tpfit fit --out` is the program as `tpfit eval` sees it,
+// whatever the fit did: the same numbers for both fit methods (which break
+// at different points and replace different runs), and the same as eval's.
+// The sample has runs too short to replace, so passed-through runs count.
+TEST(LikeForLikeCommand, InputSideIsTheSameForEveryMethodAndEqualsEval) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("tpfit_input_side_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = std::string(TPFIT_DATA_DIR) + "/gcode/gsender_carbidecreate_vcarve.nc";
+  RunTpfit("eval " + file + " --tolerance 0.05 --out " + (dir / "eval").string() + " --figures=false",
+           dir / "eval.log");
+  const std::string eval = ReadAll(dir / "eval/summary.json");
+  std::string input[2];
+  const char* methods[2] = {"span", "paper"};
+  for (int m = 0; m < 2; ++m) {
+    const std::filesystem::path out = dir / methods[m];
+    RunTpfit("fit " + file + " --tolerance 0.05 --set method=" + methods[m] + " -o " +
+                 (dir / (std::string(methods[m]) + ".nc")).string() + " --out " + out.string() +
+                 " --figures=false",
+             dir / "fit.log");
+    input[m] = ReadAll(out / "input/summary.json");
+  }
+  for (const char* name : {"num_points", "length_mm", "num_corners", "num_hard_breaks",
+                           "num_c2_discontinuities", "num_inflexions_math",
+                           "num_inflexions_engineering", "max_curvature_per_mm",
+                           "integral_abs_dkds_per_mm", "cycle_time_s"}) {
+    const double e = Field(eval, name, true);
+    EXPECT_EQ(Field(input[0], name, true), e) << name << " (span)";
+    EXPECT_EQ(Field(input[1], name, true), e) << name << " (paper)";
+  }
+  EXPECT_GT(Field(eval, "num_hard_breaks", true), 0.0);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
