@@ -8,6 +8,7 @@
 
 #include "apps/command_registry.h"
 #include "apps/common_flags.h"
+#include "apps/option_flags.h"
 #include "base/atomic_file.h"
 #include "base/json_writer.h"
 #include "io/gcode_reader.h"
@@ -64,6 +65,7 @@ void PrintSummary(const std::string& path, const ProgramSummary& s, const Progra
 
 int RunInspect(const std::vector<std::string>& positional) {
   if (positional.size() != 1) return UsageError("inspect", "expects exactly one FILE");
+  if (Status s = RefuseOptionFlags("inspect"); !s.ok()) return UsageError("inspect", s.message());
   const std::string& path = positional[0];
   Program program;
   Status status = ReadProgramFile(path, &program);

@@ -9,6 +9,7 @@
 
 #include "apps/command_registry.h"
 #include "apps/common_flags.h"
+#include "apps/option_flags.h"
 #include "base/plot_runner.h"
 #include "experiments/sweep_manifest.h"
 #include "experiments/sweep_runner.h"
@@ -30,6 +31,8 @@ bool HasFigures(const std::string& out) {
 
 int RunMerge(const std::vector<std::string>& args) {
   if (args.size() < 2) return UsageError("merge", "expected OUT_DIR and at least one SHARD_DIR");
+  // The points carry the options they ran with; merging changes none.
+  if (Status s = RefuseOptionFlags("merge"); !s.ok()) return UsageError("merge", s.message());
   const std::string out = args[0];
   const std::vector<std::string> shards(args.begin() + 1, args.end());
   for (const std::string& dir : shards) {

@@ -46,10 +46,8 @@ Status WriteFitArtifacts(const Program& program, const ToolPathFitResult& fit,
                          const std::string& directory, bool figures) {
   if (Status s = MakeDirectories(directory); !s.ok()) return s;
   const ToolPath& toolpath = program.toolpath;
-  EvaluationOptions eval_options;
-  eval_options.tolerance_mm = options.tolerance_mm;
-  eval_options.threads = options.threads;
-  const MachineLimits limits;
+  const EvaluationOptions eval_options = options.EvaluationFor();
+  const MachineLimits& limits = options.machine;
 
   // Input and output are evaluated on every run of the program, so the
   // input's numbers are those of `tpfit eval FILE` whatever the fit did: a

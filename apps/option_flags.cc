@@ -2,6 +2,8 @@
 
 #include <gflags/gflags.h>
 
+#include <cstdlib>
+
 #include "apps/common_flags.h"
 #include "experiments/fit_option_table.h"
 
@@ -18,8 +20,29 @@ const std::vector<FlagSpelling>& FitFlagSpellings() {
 
 Status FitOptionsFromFlags(const std::vector<FlagSpelling>& spellings,
                            FitPipelineOptions* options) {
+  return FitOptionsFromFlags(spellings, {""}, "", options);
+}
+
+Status RefuseOptionFlags(const char* verb) {
+  if (FLAGS_set.empty()) return Status::Ok();
+  return Status::InvalidInput(std::string("--set: tpfit ") + verb + " reads no options");
+}
+
+Status FitOptionsFromFlags(const std::vector<FlagSpelling>& spellings,
+                           const std::vector<std::string>& read_prefixes, const char* verb,
+                           FitPipelineOptions* options) {
   OptionMap values;
   if (Status s = ParseOptionAssignments(FLAGS_set, &values); !s.ok()) return s;
+  for (const auto& [key, value] : values) {
+    bool read = false;
+    for (const std::string& p : read_prefixes) read = read || key.compare(0, p.size(), p) == 0;
+    if (!read) {
+      std::string list;
+      for (const std::string& p : read_prefixes) list += (list.empty() ? "" : ", ") + p;
+      return Status::InvalidInput("--set '" + key + "': tpfit " + verb +
+                                  " does not read it (it reads " + list + ")");
+    }
+  }
   for (const FlagSpelling& spelling : spellings) {
     gflags::CommandLineFlagInfo info;
     if (!gflags::GetCommandLineFlagInfo(spelling.flag, &info) || info.is_default) continue;
@@ -28,8 +51,17 @@ Status FitOptionsFromFlags(const std::vector<FlagSpelling>& spellings,
       return Status::InvalidInput(flag + " and --set " + spelling.key +
                                   " both given; give one of them");
     }
+    std::string text = info.current_value;
+    if (spelling.scale != 1.0) {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0') {
+        return Status::InvalidInput(flag + ": '" + text + "' is not a number");
+      }
+      text = OptionValueText(v * spelling.scale);
+    }
     OptionValue value;
-    if (Status s = ParseOptionValue(spelling.key, info.current_value, &value); !s.ok()) {
+    if (Status s = ParseOptionValue(spelling.key, text, &value); !s.ok()) {
       return Status::InvalidInput(flag + ": " + s.message());
     }
     values[spelling.key] = value;

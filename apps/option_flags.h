@@ -15,8 +15,9 @@
 namespace tpfit::apps {
 
 struct FlagSpelling {
-  const char* flag;  // gflags name, without dashes
-  const char* key;   // registry key
+  const char* flag;    // gflags name, without dashes
+  const char* key;     // registry key
+  double scale = 1.0;  // key value = flag value x scale (e.g. degrees -> rad)
 };
 
 // --tolerance, --threads and --mu, the spellings of tpfit fit and compare.
@@ -26,5 +27,15 @@ const std::vector<FlagSpelling>& FitFlagSpellings();
 // failure is a usage error of the command line (InvalidInput naming the key).
 [[nodiscard]] Status FitOptionsFromFlags(const std::vector<FlagSpelling>& spellings,
                                          FitPipelineOptions* options);
+
+// The same, for a verb that reads only the keys starting with one of
+// `read_prefixes` (a key equal to a prefix counts): --set of any other key
+// is a usage error naming it, not silently ignored.
+[[nodiscard]] Status FitOptionsFromFlags(const std::vector<FlagSpelling>& spellings,
+                                         const std::vector<std::string>& read_prefixes,
+                                         const char* verb, FitPipelineOptions* options);
+
+// For a verb that reads no options: --set given is a usage error.
+[[nodiscard]] Status RefuseOptionFlags(const char* verb);
 
 }  // namespace tpfit::apps

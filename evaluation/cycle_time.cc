@@ -19,7 +19,16 @@ bool Fail(std::string* why, const std::string& message) {
   if (why != nullptr) *why = message;
   return false;
 }
-bool PositiveOrInfinite(double x) { return !std::isnan(x) && x > 0.0; }
+bool LimitOrZero(double x) { return !std::isnan(x) && x >= 0.0; }
+
+// The limits with 0 read as "no limit" (the options' spelling of infinity).
+MachineLimits EffectiveLimits(const MachineLimits& given) {
+  MachineLimits l = given;
+  for (double* x : {&l.max_acceleration_mm_per_s2, &l.max_jerk_mm_per_s3, &l.block_rate_per_s}) {
+    if (*x == 0.0) *x = kInfinity;
+  }
+  return l;
+}
 
 // Commanded speed (mm/s): the program feed capped; a missing feed (<= 0 or
 // NaN) runs at the cap.
@@ -53,11 +62,13 @@ bool MachineLimits::IsValid(std::string* why) const {
   if (!(std::isfinite(max_feed_mm_per_min) && max_feed_mm_per_min > 0.0)) {
     return Fail(why, "max_feed_mm_per_min must be finite and > 0");
   }
-  if (!PositiveOrInfinite(max_acceleration_mm_per_s2)) {
-    return Fail(why, "max_acceleration_mm_per_s2 must be > 0");
+  if (!LimitOrZero(max_acceleration_mm_per_s2)) {
+    return Fail(why, "max_acceleration_mm_per_s2 must be >= 0 (0: unlimited)");
   }
-  if (!PositiveOrInfinite(max_jerk_mm_per_s3)) return Fail(why, "max_jerk_mm_per_s3 must be > 0");
-  if (!PositiveOrInfinite(block_rate_per_s)) return Fail(why, "block_rate_per_s must be > 0");
+  if (!LimitOrZero(max_jerk_mm_per_s3)) {
+    return Fail(why, "max_jerk_mm_per_s3 must be >= 0 (0: unlimited)");
+  }
+  if (!LimitOrZero(block_rate_per_s)) return Fail(why, "block_rate_per_s must be >= 0 (0: unlimited)");
   if (!(std::isfinite(junction_deviation_mm) && junction_deviation_mm >= 0.0)) {
     return Fail(why, "junction_deviation_mm must be >= 0");
   }
@@ -112,7 +123,8 @@ double ScanCycleTime(const std::vector<double>& segment_length_mm,
 }
 
 double EstimatePolylineCycleTime(const Polyline& points, const std::vector<double>& feed_mm_per_min,
-                                 const MachineLimits& limits) {
+                                 const MachineLimits& given) {
+  const MachineLimits limits = EffectiveLimits(given);
   CHECK_EQ(feed_mm_per_min.size() + 1, std::max<std::size_t>(points.size(), 1));
   std::vector<double> lengths, caps;
   std::vector<Eigen::Vector3d> directions;
@@ -134,7 +146,8 @@ double EstimatePolylineCycleTime(const Polyline& points, const std::vector<doubl
 
 double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
                                const std::vector<double>& feed_mm_per_min,
-                               const MachineLimits& limits) {
+                               const MachineLimits& given) {
+  const MachineLimits limits = EffectiveLimits(given);
   CHECK_EQ(curves.size(), feed_mm_per_min.size());
   std::vector<double> lengths, caps, station;
   Eigen::Vector3d previous_end_tangent = Eigen::Vector3d::Zero();

@@ -34,11 +34,11 @@ namespace tpfit {
 struct MachineLimits {
   // Feed cap (mm/min): the commanded speed is min(program feed, this).
   double max_feed_mm_per_min = 10000.0;
-  // Path acceleration limit (mm/s^2); +infinity is allowed (no limit).
+  // Path acceleration limit (mm/s^2); 0 or +infinity: no limit.
   double max_acceleration_mm_per_s2 = 2000.0;
-  // Path jerk limit (mm/s^3); +infinity is allowed.
+  // Path jerk limit (mm/s^3); 0 or +infinity: no limit.
   double max_jerk_mm_per_s3 = 50000.0;
-  // Controller block processing rate (blocks/s); +infinity is allowed.
+  // Controller block processing rate (blocks/s); 0 or +infinity: no limit.
   double block_rate_per_s = 1000.0;
   // Junction deviation of the G01 corner model (mm).
   double junction_deviation_mm = 0.01;

@@ -191,6 +191,50 @@ void AddBandRows(std::vector<FitOptionBinding>* t) {
                    "most data samples on one input segment"));
 }
 
+// How input and output are judged (evaluation/evaluation_options.h,
+// evaluation/cycle_time.h); the evaluation's tolerance and threads are the
+// top-level keys.
+void AddEvaluationRows(std::vector<FitOptionBinding>* t) {
+  t->push_back(Double(KEY_FIELD(evaluation.merge_distance_mm), OpenLow(0, 1e3),
+                      "evaluation: G01 points closer than this to the last kept one are dropped"));
+  t->push_back(Double(KEY_FIELD(evaluation.c2_factor), OpenLow(0, 1e6),
+                      "evaluation: K of the C2 discontinuity rule (paper: 3-5)"));
+  t->push_back(Int(KEY_FIELD(evaluation.c2_half_window_points), Closed(1, 1000),
+                   "evaluation: half-width of the C2 rule's neighbourhood (points)"));
+  t->push_back(Double(KEY_FIELD(evaluation.c2_min_dkds_per_mm2), Closed(0, kBig),
+                      "evaluation: |dk/ds| (1/mm^2) below which no point is a C2 candidate"));
+  t->push_back(Double(KEY_FIELD(evaluation.min_curvature_per_mm), Closed(0, kBig),
+                      "evaluation: curvature (1/mm) below which a point has no normal"));
+  t->push_back(Double(KEY_FIELD(evaluation.inflexion_window_mm), Closed(0, kBig),
+                      "evaluation: engineering inflexion window T_d (mm); 0 derives it"));
+  t->push_back(Double(KEY_FIELD(evaluation.inflexion_curvature_per_mm), Closed(0, kBig),
+                      "evaluation: engineering inflexion threshold T_c (1/mm); 0 derives it"));
+  t->push_back(Double(KEY_FIELD(evaluation.corner_angle_rad), Open(0, kPi),
+                      "evaluation: turning angle above which a G01 vertex is a corner (rad)"));
+  t->push_back(Double(KEY_FIELD(evaluation.dkds_sign_epsilon_per_mm2), Closed(0, kBig),
+                      "evaluation: |dk/ds| below this counts as 0 in sign changes"));
+  t->push_back(Double(KEY_FIELD(evaluation.station_spacing_mm), Closed(0, kBig),
+                      "evaluation: station spacing h (mm); 0 = the input's median segment"));
+  t->push_back(Double(KEY_FIELD(evaluation.default_spline_spacing_mm), OpenLow(0, kBig),
+                      "evaluation: station spacing of a spline path judged alone (mm)"));
+  t->push_back(Double(KEY_FIELD(evaluation.long_segment_factor), Open(1, kBig),
+                      "evaluation: segments longer than this many spacings get stations"));
+  t->push_back(Double(KEY_FIELD(evaluation.knot_curvature_jump_per_mm), Closed(0, kBig),
+                      "evaluation: curvature-vector jump (1/mm) counted as a knot C2 break"));
+  t->push_back(Double(KEY_FIELD(machine.max_feed_mm_per_min), OpenLow(0, kBig),
+                      "cycle time: feed cap, speed = min(program feed, this) (mm/min)"));
+  t->push_back(Double(KEY_FIELD(machine.max_acceleration_mm_per_s2), Closed(0, kBig),
+                      "cycle time: path acceleration limit (mm/s^2); 0: unlimited"));
+  t->push_back(Double(KEY_FIELD(machine.max_jerk_mm_per_s3), Closed(0, kBig),
+                      "cycle time: path jerk limit (mm/s^3); 0: unlimited"));
+  t->push_back(Double(KEY_FIELD(machine.block_rate_per_s), Closed(0, kBig),
+                      "cycle time: controller block rate (blocks/s); 0: unlimited"));
+  t->push_back(Double(KEY_FIELD(machine.junction_deviation_mm), Closed(0, kBig),
+                      "cycle time: junction deviation of the G01 corner model (mm)"));
+  t->push_back(Double(KEY_FIELD(machine.spline_sample_spacing_mm), OpenLow(0, kBig),
+                      "cycle time: curvature sample spacing along splines (mm)"));
+}
+
 void AddFitRows(std::vector<FitOptionBinding>* t) {
   t->push_back(Bool(KEY_FIELD(prefit.enabled), "C1 pre-fit B-Spline0 on/off"));
   t->push_back(Double(KEY_FIELD(prefit.control_points_per_point), OpenLow(0, 1),
@@ -273,6 +317,7 @@ std::vector<FitOptionBinding> MakeBindings() {
   AddSpanRows(&t);
   AddPreprocessRows(&t);
   AddBandRows(&t);
+  AddEvaluationRows(&t);
   AddFitRows(&t);
   AddBlendRows(&t);
   return t;

@@ -55,9 +55,8 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
     replaced.runs.push_back(toolpath.runs[r]);
   }
   const auto t1 = std::chrono::steady_clock::now();
-  EvaluationOptions eval_options;
-  eval_options.tolerance_mm = options.tolerance_mm;
-  const MachineLimits limits;
+  EvaluationOptions eval_options = options.EvaluationFor();
+  const MachineLimits& limits = options.machine;
   const PathEvaluation before = EvaluateToolPath(replaced, eval_options, limits);
   eval_options.station_spacing_mm = before.station_spacing_mm;  // the output seen alike
   const PathEvaluation after = EvaluateSplinePath(pieces, eval_options, limits,

@@ -100,9 +100,7 @@ Status CertifyAndEvaluate(const Program& program, const std::vector<std::size_t>
       pieces.push_back({p.curve, p.feed_mm_per_min, k});
     }
   }
-  EvaluationOptions eval_options;
-  eval_options.tolerance_mm = options.tolerance_mm;
-  m->evaluation = EvaluateSplinePath(pieces, eval_options, MachineLimits(),
+  m->evaluation = EvaluateSplinePath(pieces, options.EvaluationFor(), options.machine,
                                      program.toolpath.source_name);
   m->metrics = m->evaluation.total;
   return Status::Ok();

@@ -128,7 +128,9 @@ bool FitPipelineOptions::IsValid(std::string* why) const {
          nested(preprocess.smoothing.IsValid(why), "preprocess.smoothing.") &&
          band.IsValid(why) && span.IsValid(why) &&  // their messages name their keys already
          nested(prefit.fit.IsValid(why), "prefit.fit.") && nested(c2_fit.IsValid(why), "c2_fit.") &&
-         nested(blend.IsValid(why), "blend.");
+         nested(blend.IsValid(why), "blend.") &&
+         nested(EvaluationFor().IsValid(why), "evaluation.") &&
+         nested(machine.IsValid(why), "machine.");
 }
 
 }  // namespace tpfit

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "evaluation/cycle_time.h"
+#include "evaluation/evaluation_options.h"
 #include "pipeline/band_fit.h"
 #include "pipeline/corner_breaks.h"
 #include "pipeline/preprocess_options.h"
@@ -113,6 +115,18 @@ struct FitPipelineOptions {
   // Worker threads for runs / hard-break spans; 0 = all cores. The output
   // is identical for any count.
   int threads = 0;
+
+  // How input and output are judged (tpfit fit --out, compare, eval): not
+  // read by the fit itself. evaluation.tolerance_mm and .threads are not
+  // options of their own; EvaluationFor() sets them from the two above.
+  EvaluationOptions evaluation;
+  MachineLimits machine;  // the cycle-time estimate's machine
+  EvaluationOptions EvaluationFor() const {
+    EvaluationOptions e = evaluation;
+    e.tolerance_mm = tolerance_mm;
+    e.threads = threads;
+    return e;
+  }
 
   // The Ceres options of the C2 stage for the chosen method.
   const CeresCurveFitterOptions& C2FitOptions() const {

@@ -90,8 +90,28 @@ TEST(MachineLimits, InvalidValuesAreRejected) {
   EXPECT_TRUE(MachineLimits().IsValid(&why)) << why;
   EXPECT_TRUE(Unlimited().IsValid(&why)) << why;
   MachineLimits l;
-  l.max_acceleration_mm_per_s2 = 0.0;
+  l.max_acceleration_mm_per_s2 = -1.0;
   EXPECT_FALSE(l.IsValid(&why));
+  l.max_acceleration_mm_per_s2 = std::nan("");
+  EXPECT_FALSE(l.IsValid(&why));
+  l = MachineLimits();
+  l.max_feed_mm_per_min = 0.0;
+  EXPECT_FALSE(l.IsValid(&why));
+}
+
+// 0 is the options' spelling of "no limit": the same time as infinity.
+TEST(MachineLimits, ZeroMeansUnlimited) {
+  const AnalyticSamples square = Polygon({{0, 0, 0}, {20, 0, 0}, {20, 20, 0}, {0, 20, 0}}, 2.0);
+  const std::vector<double> feeds(square.points.size() - 1, 3000.0);
+  MachineLimits zero;
+  zero.max_acceleration_mm_per_s2 = 0.0;
+  zero.max_jerk_mm_per_s3 = 0.0;
+  zero.block_rate_per_s = 0.0;
+  std::string why;
+  ASSERT_TRUE(zero.IsValid(&why)) << why;
+  const double t = EstimatePolylineCycleTime(square.points, feeds, zero);
+  EXPECT_EQ(t, EstimatePolylineCycleTime(square.points, feeds, Unlimited()));
+  EXPECT_LT(t, EstimatePolylineCycleTime(square.points, feeds, MachineLimits()));
 }
 
 }  // namespace

@@ -169,5 +169,70 @@ TEST_F(OptionCli, HelpOptionsPrintsEveryKey) {
   EXPECT_NE(r.output.find("smoothing.mu -> preprocess.smoothing.mu"), std::string::npos);
 }
 
+// tpfit eval reads the evaluation.* and machine.* keys: --set reaches the
+// evaluation (its summary.json records the value), the old flags are
+// spellings of the same keys (--corner_angle_deg in degrees), and a key eval
+// does not read is refused by name instead of being silently ignored.
+TEST_F(OptionCli, EvalTakesSetWithItsKeysAndRefusesOthers) {
+  const std::string report = (dir_ / "by_set").string();
+  const ChildResult by_set =
+      RunTpfit({"eval", kInput, "--set", "evaluation.corner_angle_rad=0.2,machine.block_rate_per_s=0",
+                "--out", report, "--figures=false"},
+               kTimeoutSeconds);
+  ASSERT_EQ(by_set.exit_code, 0) << by_set.output;
+  const YAML::Node summary = YAML::LoadFile(report + "/summary.json");
+  EXPECT_EQ(summary["options"]["corner_angle_rad"].as<double>(), 0.2);
+  const std::string flags = (dir_ / "by_flag").string();
+  const ChildResult by_flag = RunTpfit({"eval", kInput, "--corner_angle_deg",
+                                        "11.459155902616464", "--block_rate", "0", "--out", flags,
+                                        "--figures=false"},
+                                       kTimeoutSeconds);
+  ASSERT_EQ(by_flag.exit_code, 0) << by_flag.output;
+  const YAML::Node same = YAML::LoadFile(flags + "/summary.json");
+  EXPECT_EQ(same["total"]["num_corners"].as<int>(), summary["total"]["num_corners"].as<int>());
+  EXPECT_EQ(same["total"]["cycle_time_s"].as<double>(), summary["total"]["cycle_time_s"].as<double>());
+  ASSERT_EQ(RunTpfit({"eval", kInput, "--out", (dir_ / "default").string(), "--figures=false"},
+                     kTimeoutSeconds)
+                .exit_code,
+            0);
+  const YAML::Node defaults = YAML::LoadFile((dir_ / "default" / "summary.json").string());
+  EXPECT_GT(summary["total"]["num_corners"].as<int>(), defaults["total"]["num_corners"].as<int>());
+
+  const ChildResult other = RunTpfit({"eval", kInput, "--set", "c2_fit.max_rounds=3", "--out",
+                                      (dir_ / "other").string(), "--figures=false"},
+                                     kTimeoutSeconds);
+  EXPECT_EQ(other.exit_code, kExitUsage) << other.output;
+  EXPECT_NE(other.output.find("'c2_fit.max_rounds': tpfit eval does not read it"),
+            std::string::npos)
+      << other.output;
+  EXPECT_FALSE(fs::exists(dir_ / "other"));
+}
+
+// The fit's own before/after evaluation reads the same keys.
+TEST_F(OptionCli, FitEvaluationTakesTheEvaluationKeys) {
+  const std::string report = (dir_ / "report").string();
+  const ChildResult r = RunTpfit({"fit", kInput, "--set", "evaluation.c2_factor=4.5", "-o",
+                                  (dir_ / "o.nc").string(), "--out", report, "--figures=false"},
+                                 kTimeoutSeconds);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* side : {"/input/summary.json", "/output/summary.json"}) {
+    EXPECT_EQ(YAML::LoadFile(report + side)["options"]["c2_factor"].as<double>(), 4.5) << side;
+  }
+}
+
+// Verbs that read no options say so when given --set.
+TEST_F(OptionCli, InspectAndMergeRefuseSet) {
+  const ChildResult inspect = RunTpfit({"inspect", kInput, "--set", "tolerance_mm=1"}, kTimeoutSeconds);
+  EXPECT_EQ(inspect.exit_code, kExitUsage) << inspect.output;
+  EXPECT_NE(inspect.output.find("tpfit inspect reads no options"), std::string::npos)
+      << inspect.output;
+  const ChildResult merge = RunTpfit({"merge", (dir_ / "m").string(), (dir_ / "a").string(),
+                                      "--set", "tolerance_mm=1"},
+                                     kTimeoutSeconds);
+  EXPECT_EQ(merge.exit_code, kExitUsage) << merge.output;
+  EXPECT_NE(merge.output.find("tpfit merge reads no options"), std::string::npos) << merge.output;
+  EXPECT_FALSE(fs::exists(dir_ / "m"));
+}
+
 }  // namespace
 }  // namespace tpfit
