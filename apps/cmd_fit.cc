@@ -28,7 +28,7 @@ DEFINE_string(dialect, "g1", "fit: output dialect: g1 | sinumerik | fanuc | linu
 DEFINE_int32(decimals, -1, "fit: coordinate decimals; -1: 4 for mm programs, 6 for inch");
 DEFINE_bool(allow_violations, false,
             "fit: write the output even when points lie outside the tolerance (marked)");
-DEFINE_int32(min_run_moves, 3, "fit: G1 runs with fewer moves pass through unchanged");
+DEFINE_int32(min_run_moves, 3, "fit, compare: G1 runs with fewer moves pass through unchanged");
 DEFINE_bool(strict, false,
             "fit: refuse an input without a program end (M2, M30 or a closing %), which may "
             "be truncated; without it that is a note");
@@ -38,7 +38,8 @@ DEFINE_bool(block_delete, false,
             "false executes them; the fit is certified under this assumption");
 DEFINE_bool(estimate_tolerance, false,
             "fit: print the CAM chordal tolerance estimated from the G01 points and the "
-            "suggested fit tolerance (half of it), then exit without fitting");
+            "suggested fit tolerance (twice it: under the two-sided band a tolerance below it "
+            "leaves no room to smooth), then exit without fitting");
 
 namespace tpfit::apps {
 namespace {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <vector>
 #include <string>
 
 #include "apps/command_registry.h"
@@ -52,6 +53,46 @@ std::string UsageText() {
   return text;
 }
 
+// Whether the description of a flag says it belongs to `verb`: "fit: ..." or
+// "fit, compare: ...".
+bool DescribedForVerb(const std::string& description, const std::string& verb) {
+  const std::size_t colon = description.find(':');
+  if (colon == std::string::npos) return false;
+  std::string owners = description.substr(0, colon);
+  if (owners.find_first_not_of("abcdefghijklmnopqrstuvwxyz, ") != std::string::npos) return false;
+  for (std::size_t at = 0; at <= owners.size();) {
+    std::size_t end = owners.find(',', at);
+    if (end == std::string::npos) end = owners.size();
+    std::string name = owners.substr(at, end - at);
+    name.erase(0, name.find_first_not_of(' '));
+    if (name == verb) return true;
+    at = end + 1;
+  }
+  return false;
+}
+
+// `tpfit <verb> --help`: the verb's own flags and the common ones, not the
+// libraries' (glog's and gflags' own flags are under --helpfull).
+std::string VerbHelp(const Command& command) {
+  std::string own, common;
+  std::vector<gflags::CommandLineFlagInfo> flags;
+  gflags::GetAllFlags(&flags);
+  for (const gflags::CommandLineFlagInfo& f : flags) {
+    if (f.filename.find("apps/") == std::string::npos) continue;
+    const bool shared = f.filename.find("apps/common_flags.cc") != std::string::npos ||
+                        f.filename.find("apps/option_flags.cc") != std::string::npos;
+    if (!shared && !DescribedForVerb(f.description, command.name)) continue;
+    const std::string line = "  --" + f.name + " (" + f.type + ", default " +
+                             (f.default_value.empty() ? "\"\"" : f.default_value) + ")\n      " +
+                             f.description + "\n";
+    (shared ? common : own) += line;
+  }
+  return "usage: " + command.usage + "\n" + command.summary + "\n\nflags of " + command.name +
+         ":\n" + (own.empty() ? "  (none)\n" : own) + "\ncommon flags:\n" + common +
+         "\n--help-options lists the option keys of --set; --helpfull lists every flag, "
+         "the libraries' too.\n";
+}
+
 }  // namespace
 }  // namespace tpfit::apps
 
@@ -71,7 +112,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   // Drop the verb and let gflags parse the rest; `--help` after a verb shows
-  // the flags of the whole program (gflags has no per-verb scoping).
+  // that verb's flags (VerbHelp), `--helpfull` gflags' list of all.
   // Flags may be spelled with dashes (--allow-violations) or underscores
   // (gflags' own spelling); the name part is normalised to underscores.
   std::vector<std::string> storage;
@@ -79,6 +120,10 @@ int main(int argc, char** argv) {
     std::string a = argv[i];
     if (a == "--help-options" || a == "--help_options") {
       std::cout << tpfit::FitOptionsHelp();
+      return 0;
+    }
+    if (a == "--help" || a == "-h") {
+      std::cout << tpfit::apps::VerbHelp(it->second);
       return 0;
     }
     if (a.size() > 2 && a[0] == '-') {

@@ -234,5 +234,25 @@ TEST_F(OptionCli, InspectAndMergeRefuseSet) {
   EXPECT_FALSE(fs::exists(dir_ / "m"));
 }
 
+// `tpfit <verb> --help` lists that verb's flags and the common ones, not
+// glog's and gflags' own (those are under --helpfull).
+TEST_F(OptionCli, VerbHelpListsTheVerbsFlagsOnly) {
+  const ChildResult fit = RunTpfit({"fit", "--help"}, kTimeoutSeconds);
+  EXPECT_EQ(fit.exit_code, 0) << fit.output;
+  for (const char* flag : {"--dialect", "--allow_violations", "--tolerance", "--set", "--out"}) {
+    EXPECT_NE(fit.output.find(flag), std::string::npos) << flag;
+  }
+  for (const char* flag : {"--logtostderr", "--flagfile", "--c2_factor", "--repeats"}) {
+    EXPECT_EQ(fit.output.find(flag), std::string::npos) << flag;
+  }
+  const ChildResult eval = RunTpfit({"eval", "--help"}, kTimeoutSeconds);
+  EXPECT_EQ(eval.exit_code, 0) << eval.output;
+  EXPECT_NE(eval.output.find("--c2_factor"), std::string::npos);
+  EXPECT_EQ(eval.output.find("--dialect"), std::string::npos);
+  const ChildResult compare = RunTpfit({"compare", "--help"}, kTimeoutSeconds);
+  EXPECT_NE(compare.output.find("--min_run_moves"), std::string::npos);  // "fit, compare:"
+  EXPECT_NE(compare.output.find("--repeats"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace tpfit
