@@ -68,7 +68,7 @@ Status RunSmoothStage(const StageContext& context, PointMetrics* metrics) {
         max_disp = std::max(max_disp, d);
         ++moved;
         if (context.write_artifacts) {
-          AppendRow(&csv, "%zu,%zu,%zu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g\n", r, sub.first + k, s,
+          AppendRow(&csv, "%zu,%zu,%zu,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.6g\n", r, sub.first + k, s,
                     p.x(), p.y(), p.z(), sm[k].x(), sm[k].y(), sm[k].z(), d);
         }
       }

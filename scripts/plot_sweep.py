@@ -16,6 +16,7 @@ written by the C++ side, and writes OUT_DIR/figures/<figure>.png and .svg:
 """
 import csv
 import json
+import math
 import os
 import subprocess
 import sys
@@ -34,6 +35,7 @@ HBP_STYLE = {
     "compound": ("tab:green", "v"),
 }
 MAX_PANELS = 6
+MAX_FIT_PANELS = 16  # fit_overlay: 2 methods x 4 fitters x smoothing on/off
 
 
 def read_csv(path):
@@ -58,8 +60,8 @@ def artifact(out_dir, row, *names):
     return os.path.join(out_dir, "points", row["hash"], *names)
 
 
-def panels(n):
-    cols = min(n, 3)
+def panels(n, max_cols=3):
+    cols = min(n, max_cols)
     rows = (n + cols - 1) // cols
     fig, axs = plt.subplots(rows, cols, figsize=(5.2 * cols, 4.4 * rows), squeeze=False)
     for ax in axs.flat[n:]:
@@ -103,29 +105,69 @@ def plot_smoothing(out_dir, rows, axes):
     rows = [r for r in rows if os.path.exists(artifact(out_dir, r, "smoothed.csv"))]
     if not rows:
         return
-    fig, (ax, axd) = plt.subplots(1, 2, figsize=(13, 5), gridspec_kw={"width_ratios": [3, 2]})
-    first = read_csv(artifact(out_dir, rows[0], "smoothed.csv"))
+    mu_key = "preprocess.smoothing.mu"
+    solver_key = "preprocess.smoothing.method"
+    solvers = sorted({r.get(solver_key, "") for r in rows})
+    # The points: one solver (the exact one when swept), every mu.
+    shown = "exact" if "exact" in solvers else solvers[0]
+    first_rows = [r for r in rows if r.get(solver_key, "") == shown]
+    fig, (ax, axd, axs) = plt.subplots(1, 3, figsize=(17, 5),
+                                       gridspec_kw={"width_ratios": [3, 2, 2]})
+    first = read_csv(artifact(out_dir, first_rows[0], "smoothed.csv"))
     # A window in the middle of the path, so that the noise is visible.
-    lo, hi = int(0.4 * len(first)), max(int(0.6 * len(first)), int(0.4 * len(first)) + 3)
+    lo, hi = int(0.3 * len(first)), max(int(0.7 * len(first)), int(0.3 * len(first)) + 3)
     win = first[lo:hi]
     ax.plot([float(p["x_mm"]) for p in win], [float(p["y_mm"]) for p in win], "k.-", lw=0.6,
             ms=4, label="original (noisy) points")
-    for row in rows:
+    for row in first_rows:
         pts = read_csv(artifact(out_dir, row, "smoothed.csv"))[lo:hi]
         ax.plot([float(p["sx_mm"]) for p in pts], [float(p["sy_mm"]) for p in pts], ".-", lw=0.9,
-                ms=3, label=label(row, axes))
-    ax.set_title(f"{rows[0]['dataset']}: smoothed points (middle of the path)", fontsize=9)
+                ms=3, label=label(row, [k for k in axes if k != solver_key]))
+    ax.set_title(f"{rows[0]['dataset']}: smoothed points ({shown} solver, middle of the path)",
+                 fontsize=9)
+    ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
     ax.legend(fontsize=7)
-    key = axes[0] if axes else None
-    if key:
-        xs = [float(r[key]) for r in rows]
-        axd.plot(xs, [float(r["mean_displacement_mm"]) for r in rows], "o-", label="mean")
-        axd.plot(xs, [float(r["max_displacement_mm"]) for r in rows], "s--", label="max")
-        axd.set_xlabel(key)
-        axd.set_ylabel("displacement from the input (mm)")
-        axd.legend()
+    if mu_key not in axes:
+        save(fig, out_dir, "smoothing")
+        return
+    # Displacement and centroid spread per mu, per solver.
+    for solver in solvers:
+        sel = sorted([r for r in rows if r.get(solver_key, "") == solver],
+                     key=lambda r: float(r[mu_key]))
+        mus = [float(r[mu_key]) for r in sel]
+        axd.plot(mus, [float(r["max_displacement_mm"]) for r in sel], "o-", ms=4,
+                 label=f"max displacement, {solver or 'solver'}")
+        axs.semilogy(mus, [max(float(r["max_constraint_violation"]), 1e-17) for r in sel], "s--",
+                     ms=4, label=f"|spread / C - 1|, {solver or 'solver'}")
+    axd.set_xlabel("mu")
+    axd.set_ylabel("max displacement from the input (mm)")
+    axd.legend(fontsize=7)
+    # The solvers against the exact one: largest distance between their
+    # smoothed points, per mu.
+    if "exact" in solvers and len(solvers) > 1:
+        exact = {float(r[mu_key]): read_csv(artifact(out_dir, r, "smoothed.csv"))
+                 for r in rows if r.get(solver_key) == "exact"}
+        for solver in solvers:
+            if solver == "exact":
+                continue
+            pairs = []
+            for r in rows:
+                if r.get(solver_key) != solver or float(r[mu_key]) not in exact:
+                    continue
+                other = read_csv(artifact(out_dir, r, "smoothed.csv"))
+                ref = exact[float(r[mu_key])]
+                d = max(math.dist([float(a[k]) for k in ("sx_mm", "sy_mm", "sz_mm")],
+                                  [float(b[k]) for k in ("sx_mm", "sy_mm", "sz_mm")])
+                        for a, b in zip(other, ref))
+                pairs.append((float(r[mu_key]), max(d, 1e-9)))  # the csv keeps 9 decimals
+            pairs.sort()
+            axs.semilogy([p[0] for p in pairs], [p[1] for p in pairs], "^-", ms=5,
+                         label=f"max |x_{solver} - x_exact| (mm)")
+    axs.set_xlabel("mu")
+    axs.set_title("centroid spread constraint, and the solvers' agreement", fontsize=9)
+    axs.legend(fontsize=7)
     save(fig, out_dir, "smoothing")
 
 
@@ -137,10 +179,10 @@ def xy(path):
 def plot_fit_overlay(out_dir, rows, axes):
     skipped = [r for r in rows if float(r.get("fitted_runs", "1")) == 0]
     rows = [r for r in rows if os.path.exists(artifact(out_dir, r, "output", "points.csv"))
-            and r not in skipped][:MAX_PANELS]
+            and r not in skipped][:MAX_FIT_PANELS]
     if not rows:
         return
-    fig, axs = panels(len(rows))
+    fig, axs = panels(len(rows), 4)
     for ax, row in zip(axs, rows):
         xi, yi = xy(artifact(out_dir, row, "input", "points.csv"))
         xo, yo = xy(artifact(out_dir, row, "output", "points.csv"))
@@ -162,6 +204,35 @@ def plot_fit_overlay(out_dir, rows, axes):
         fig.suptitle("no cubic output (every subsection left as G01) for: " +
                      "; ".join(label(r, axes) for r in skipped), fontsize=8)
     save(fig, out_dir, "fit_overlay")
+
+
+def plot_fit_curvature(out_dir, rows, axes):
+    """Curvature along arc length of every fitted point, one panel per value
+    of the axes other than smoothing (with and without it in one panel)."""
+    rows = [r for r in rows if os.path.exists(artifact(out_dir, r, "output", "points.csv"))]
+    if not rows:
+        return
+    split = "preprocess.smoothing.enabled"
+    others = [k for k in axes if k != split]
+    groups = {}
+    for r in rows:
+        groups.setdefault(tuple(r.get(k, "") for k in others), []).append(r)
+    fig, axs = panels(min(len(groups), MAX_FIT_PANELS), 4)
+    for ax, (key, sel) in zip(axs, list(groups.items())[:MAX_FIT_PANELS]):
+        first = read_csv(artifact(out_dir, sel[0], "input", "points.csv"))
+        ax.plot([float(p["s_mm"]) for p in first], [float(p["curvature_per_mm"]) for p in first],
+                ".", c="0.6", ms=2, label="input G01")
+        for r in sel:
+            pts = read_csv(artifact(out_dir, r, "output", "points.csv"))
+            tag = "smoothed" if r.get(split) == "true" else "not smoothed"
+            ax.plot([float(p["s_mm"]) for p in pts], [float(p["curvature_per_mm"]) for p in pts],
+                    "-", lw=1.0, label=f"{tag}: {r['control_points']} CP, "
+                    f"int|dk/ds| {float(r['integral_abs_dkds']):.3g}")
+        ax.set_title(", ".join(f"{k.split('.')[-1]}={v}" for k, v in zip(others, key)), fontsize=8)
+        ax.set_xlabel("arc length s (mm)")
+        ax.set_ylabel("curvature (1/mm)")
+        ax.legend(fontsize=6)
+    save(fig, out_dir, "fit_curvature")
 
 
 def plot_curvature(out_dir, rows):
@@ -226,6 +297,8 @@ def main():
             plot_smoothing(out_dir, rows, axes)
         elif figure == "fit_overlay":
             plot_fit_overlay(out_dir, rows, axes)
+        elif figure == "fit_curvature":
+            plot_fit_curvature(out_dir, rows, axes)
         elif figure == "curvature":
             plot_curvature(out_dir, rows)
         elif figure == "tradeoff":

@@ -37,6 +37,7 @@ foreach(dir ${test_dirs})
   target_compile_definitions(${target} PRIVATE
     TPFIT_DATA_DIR="${TPFIT_DATA_DIR}"
     TPFIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TPFIT_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments"
     TPFIT_SCRIPTS_DIR="${TPFIT_SCRIPTS_DIR}"
     TPFIT_BINARY="$<TARGET_FILE:tpfit_cli>")
   if(module STREQUAL "apps")

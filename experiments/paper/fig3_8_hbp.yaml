@@ -1,13 +1,18 @@
-# Paper Figs 3 and 8: hard breaking points (by rule) and soft breaks
-# (subsection cuts) on real tool paths. Preprocessing only, no smoothing.
+# Paper Figs 3 and 8: hard breaking points (by rule: isAbsHBP corners,
+# compound breaks, long lines, feed changes) and soft breaks (cuts of
+# subsections longer than max_points) on real V-carve paths, where all of
+# them occur: the whole LinuxCNC V-carve lettering job (66 runs) and the first 20
+# runs of a Carbide Create V-carve. Preprocessing only, no smoothing: the
+# HBPs are the paper's step, so the paper method's rules are shown (the span
+# method's corner breaks show in the fit figures' counts).
 name: fig3_8_hbp
-description: HBPs and soft breaks on two corpus tool paths (stage preprocess)
+description: HBP classes and soft breaks on two real V-carve paths (stage preprocess)
 stage: preprocess
 datasets:
-  - file: ../../data/gcode/ledfloor_fusion360_small_contour.nc
   - file: ../../data/gcode/linuxcnc_cereal_vcarve_lettering.ngc
-    params: {first_run: 0, num_runs: 12}
+  - file: ../../data/gcode/gsender_carbidecreate_vcarve.nc
+    params: {first_run: 0, num_runs: 20}
 options:
-  method: paper  # the published pipeline (the default is the span method)
-  preprocess: {smoothing: {enabled: false}}
+  method: paper
+  preprocess: {smoothing: {enabled: false}, subsections: {min_points: 10, max_points: 30}}
 figures: [hbp]
