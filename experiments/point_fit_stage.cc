@@ -41,6 +41,10 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
   replaced.source_name = toolpath.source_name;
   std::vector<SplinePiece> pieces;
   std::size_t output_lines = 0;
+  // The motion blocks a spline dialect (sinumerik: one a control point after
+  // the first) prints for these pieces, G1 pieces one a move; against the
+  // G1 moves they replace.
+  std::size_t spline_blocks = 0, input_moves = 0;
   for (std::size_t r = 0; r < toolpath.runs.size(); ++r) {
     if (!ShouldReplaceRun(fit.runs[r], toolpath.runs[r], kMinRunMoves)) continue;
     RunOutput out;
@@ -51,7 +55,9 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
     output_lines += out.lines.size();
     for (const FittedPiece& p : fit.runs[r].pieces) {
       pieces.push_back({p.curve, p.feed_mm_per_min, replaced.runs.size()});
+      spline_blocks += static_cast<std::size_t>(p.curve.NumControlPoints() - 1);
     }
+    input_moves += toolpath.runs[r].num_moves();
     replaced.runs.push_back(toolpath.runs[r]);
   }
   const auto t1 = std::chrono::steady_clock::now();
@@ -71,6 +77,8 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
       {"control_points", static_cast<double>(st.control_points)},
       {"control_points_per_point", points > 0 ? st.control_points / points : 0.0},
       {"output_lines", static_cast<double>(output_lines)},
+      {"input_moves", static_cast<double>(input_moves)},
+      {"spline_dialect_blocks", static_cast<double>(spline_blocks)},
       {"max_deviation_mm", total.max_deviation_mm},
       {"mean_deviation_mm", total.mean_deviation_mm},
       {"violations", static_cast<double>(total.violations)},

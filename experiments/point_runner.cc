@@ -75,8 +75,8 @@ const ConfigVocabulary& SweepVocabulary() {
     v.generators = DatasetGenerators();
     v.file_params = FileDatasetParams();
     v.stages = {"fit", "smooth", "preprocess"};
-    v.figures = {"hbp", "smoothing", "fit_overlay", "fit_curvature", "curvature", "tradeoff",
-                 "pareto"};
+    v.figures = {"hbp", "smoothing", "fit_overlay", "fit_curvature",
+                 "curvature", "curvature_3d", "tradeoff", "pareto"};
     return v;
   }();
   return vocab;
@@ -96,7 +96,8 @@ PointRunner MakePointRunner(DatasetList datasets, const PointRunnerOptions& opti
     context.output_decimals_mm = options.output_decimals_mm;
     if (Status s = PointOptions(point, options, &context.options); !s.ok()) return s;
     if (config.stage == "fit") {
-      context.write_artifacts = Needs(config, {"fit_overlay", "fit_curvature", "curvature"});
+      context.write_artifacts =
+          Needs(config, {"fit_overlay", "fit_curvature", "curvature", "curvature_3d"});
       return RunFitStage(context, metrics);
     }
     if (config.stage == "smooth") {

@@ -235,7 +235,7 @@ def plot_fit_curvature(out_dir, rows, axes):
     save(fig, out_dir, "fit_curvature")
 
 
-def plot_curvature(out_dir, rows):
+def plot_curvature(out_dir, rows, axes, three_d=False):
     script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot_fit.py")
     os.makedirs(os.path.join(out_dir, "figures"), exist_ok=True)
     for row in rows[:MAX_PANELS]:
@@ -243,7 +243,8 @@ def plot_curvature(out_dir, rows):
         after = artifact(out_dir, row, "output", "points.csv")
         if os.path.exists(before) and os.path.exists(after):
             stem = os.path.join(out_dir, "figures", f"curvature_{row['index']}")
-            subprocess.run([sys.executable, script, before, after, stem], check=True)
+            flags = (["--3d"] if three_d else []) + [f"--title={row['dataset']}: {label(row, axes)}"]
+            subprocess.run([sys.executable, script] + flags + [before, after, stem], check=True)
 
 
 def pareto(points):
@@ -282,6 +283,50 @@ def plot_tradeoff(out_dir, rows, axes):
     save(fig, out_dir, "tradeoff")
 
 
+def plot_pareto(out_dir, rows, axes):
+    """Output size against smoothness per data set: spline-dialect blocks vs
+    integral |dk/ds|, the front over the points whose two-sided band holds;
+    the input's moves and integral |dk/ds| as dashed lines."""
+    rows = [r for r in rows if r.get("spline_dialect_blocks") not in (None, "", "nan")]
+    if not rows:
+        return
+    datasets = sorted({r["dataset"] for r in rows})
+    tol_key = "tolerance_mm" if "tolerance_mm" in axes else None
+    tols = sorted({float(r[tol_key]) for r in rows}) if tol_key else [None]
+    colors = {t: plt.cm.viridis(i / max(1, len(tols) - 1)) for i, t in enumerate(tols)}
+    fig, axs = panels(len(datasets), 4)
+    for ax, name in zip(axs, datasets):
+        sel = [r for r in rows if r["dataset"] == name]
+        ok = [r for r in sel if float(r["violations"]) == 0 and float(r["path_violations"]) == 0]
+        for t in tols:
+            group = [r for r in sel if tol_key is None or float(r[tol_key]) == t]
+            inside = [r for r in group if r in ok]
+            leaks = [r for r in group if r not in ok]
+            tag = f"tol {t:g} mm" if t is not None else "sweep point"
+            ax.scatter([float(r["spline_dialect_blocks"]) for r in inside],
+                       [float(r["integral_abs_dkds"]) for r in inside], s=20, color=colors[t],
+                       label=tag)
+            if leaks:
+                ax.scatter([float(r["spline_dialect_blocks"]) for r in leaks],
+                           [float(r["integral_abs_dkds"]) for r in leaks], s=30, marker="x",
+                           color=colors[t], label=f"{tag}: band violated ({len(leaks)})")
+        pts = [(float(r["spline_dialect_blocks"]), float(r["integral_abs_dkds"])) for r in ok]
+        front = sorted(pareto(pts), key=lambda i: pts[i][0])
+        ax.plot([pts[i][0] for i in front], [pts[i][1] for i in front], "-", c="tab:red", lw=1,
+                label=f"Pareto front ({len(front)})")
+        for i in front:
+            ax.annotate(label(ok[i], [k for k in axes if k != tol_key]), pts[i], fontsize=5,
+                        xytext=(3, 3), textcoords="offset points")
+        ax.axvline(float(sel[0]["input_moves"]), ls="--", c="0.5", lw=0.8, label="input G1 moves")
+        ax.axhline(float(sel[0]["integral_abs_dkds_in"]), ls=":", c="0.5", lw=0.8,
+                   label="input integral |dk/ds|")
+        ax.set_xlabel("output blocks (spline dialect)")
+        ax.set_ylabel("integral |dk/ds| ds (1/mm)")
+        ax.set_title(name, fontsize=8)
+        ax.legend(fontsize=5)
+    save(fig, out_dir, "pareto")
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -300,7 +345,11 @@ def main():
         elif figure == "fit_curvature":
             plot_fit_curvature(out_dir, rows, axes)
         elif figure == "curvature":
-            plot_curvature(out_dir, rows)
+            plot_curvature(out_dir, rows, axes)
+        elif figure == "curvature_3d":
+            plot_curvature(out_dir, rows, axes, three_d=True)
+        elif figure == "pareto":
+            plot_pareto(out_dir, rows, axes)
         elif figure == "tradeoff":
             plot_tradeoff(out_dir, rows, axes)
         else:
