@@ -33,6 +33,9 @@ DEFINE_bool(strict, false,
             "fit: refuse an input without a program end (M2, M30 or a closing %), which may "
             "be truncated; without it that is a note");
 DEFINE_bool(force, false, "fit: replace a read-only -o file");
+DEFINE_bool(fanuc_ai_contour, true,
+            "fit: fanuc dialect: each NURBS group between G05.1 Q1 and G05.1 Q0 (AI contour "
+            "control, which many Fanuc controls need for G06.2); false writes G06.2 alone");
 DEFINE_bool(block_delete, false,
             "fit: the controller's block delete switch: true skips '/' blocks (rs274 -b), "
             "false executes them; the fit is certified under this assumption");
@@ -155,6 +158,7 @@ int RunFit(const std::vector<std::string>& args) {
       !s.ok()) {
     return Fail(s);
   }
+  dialect_options.fanuc_ai_contour = FLAGS_fanuc_ai_contour;
   // Dialects that print every cubic as a spline take no chord share.
   if (dialect == SplineDialect::kSinumerik || dialect == SplineDialect::kFanuc) {
     options.spline_output = true;

@@ -80,6 +80,10 @@ Status WriteSplineDialect(const std::vector<SplinePiece>& pieces,
       break;
     case SplineDialect::kFanuc:
       out = WriteFanucNurbs(pieces, options.format, options.restore_g1_mode);
+      if (options.fanuc_ai_contour && !pieces.empty()) {
+        out.insert(out.begin(), "G05.1 Q1");
+        out.push_back("G05.1 Q0");
+      }
       break;
     case SplineDialect::kLinuxCnc: {
       const Status status = WriteLinuxCncSplines(pieces, options.linuxcnc, options.g1,

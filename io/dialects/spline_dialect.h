@@ -40,6 +40,13 @@ struct SplineDialectOptions {
   // following blocks relying on modal G1 still mean G1. ("sinumerik"
   // always closes each piece with G1; "g1" needs nothing.)
   bool restore_g1_mode = true;
+  // "fanuc": each group of G06.2 pieces between G05.1 Q1 and G05.1 Q0 (AI
+  // contour control on, then off): many Fanuc controls accept G06.2 only in
+  // that mode, and the mode changes how the control slows down, never the
+  // programmed geometry. A control without G05.1 alarms before moving, as
+  // one needing it does on G06.2 alone, so on is the default that runs on
+  // more controls. Not checked on a real control.
+  bool fanuc_ai_contour = true;
 
   bool IsValid(std::string* why) const;
 };

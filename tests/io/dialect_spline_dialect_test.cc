@@ -31,6 +31,28 @@ std::vector<double> ArrayAfter(const std::string& json, const std::string& key, 
   return out;
 }
 
+// fanuc: the NURBS group between G05.1 Q1 and G05.1 Q0 by default, after
+// the restoring G1; the option off writes G06.2 alone.
+TEST(SplineDialect, FanucGroupIsInAiContourModeUnlessTurnedOff) {
+  const std::vector<SplinePiece> pieces = {{dialect_test::SpatialCubic(), 1000.0},
+                                           {dialect_test::PlanarCubic(), 1000.0}};
+  SplineDialectOptions options;
+  options.dialect = SplineDialect::kFanuc;
+  std::vector<std::string> on, off;
+  ASSERT_TRUE(WriteSplineDialect(pieces, options, &on).ok());
+  options.fanuc_ai_contour = false;
+  ASSERT_TRUE(WriteSplineDialect(pieces, options, &off).ok());
+  ASSERT_EQ(on.size(), off.size() + 2);
+  EXPECT_EQ(on.front(), "G05.1 Q1");
+  EXPECT_EQ(on.back(), "G05.1 Q0");
+  EXPECT_EQ(on[on.size() - 2], "G1");
+  EXPECT_EQ(std::vector<std::string>(on.begin() + 1, on.end() - 1), off);
+  EXPECT_EQ(off.front().rfind("G06.2 ", 0), 0u);
+  std::size_t modes = 0;
+  for (const std::string& line : on) modes += line.rfind("G05.1", 0) == 0;
+  EXPECT_EQ(modes, 2u);  // once a group, not once a piece
+}
+
 TEST(SplineDialect, NamesParseBackAndUnknownNamesFail) {
   for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik, SplineDialect::kFanuc,
                                 SplineDialect::kLinuxCnc}) {
@@ -55,6 +77,7 @@ TEST(SplineDialect, EachDialectWritesItsOwnSyntax) {
   for (const auto& [dialect, start] : expected) {
     SplineDialectOptions options;
     options.dialect = dialect;
+    options.fanuc_ai_contour = false;  // its own test below
     std::vector<std::string> lines = {"(kept)"};
     ASSERT_TRUE(WriteSplineDialect(pieces, options, &lines).ok()) << SplineDialectName(dialect);
     ASSERT_GE(lines.size(), 3u);
