@@ -11,7 +11,7 @@
 #include "apps/command_registry.h"
 #include "apps/common_flags.h"
 #include "apps/option_flags.h"
-#include "apps/shape_corners.h"
+#include "pipeline/program_evaluation.h"
 #include "base/plot_runner.h"
 #include "evaluation/evaluation_writer.h"
 #include "evaluation/path_evaluation.h"

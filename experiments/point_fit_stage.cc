@@ -1,6 +1,6 @@
 // Stage "fit": the whole pipeline on every G1 run of the data set, the g1
 // output certified against every input point, and the evaluation of input
-// and output on the fitted runs (like `tpfit fit`).
+// and output over the whole program (like `tpfit fit --out`).
 #include <chrono>
 
 #include "evaluation/evaluation_writer.h"
@@ -8,6 +8,7 @@
 #include "experiments/point_stages.h"
 #include "pipeline/fit_output.h"
 #include "pipeline/fit_toolpath.h"
+#include "pipeline/program_evaluation.h"
 
 namespace tpfit {
 namespace {
@@ -37,16 +38,20 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
     return s;
   }
   ToleranceCheck total{options.tolerance_mm};
-  ToolPath replaced;
-  replaced.source_name = toolpath.source_name;
-  std::vector<SplinePiece> pieces;
+  std::vector<bool> replaced(toolpath.runs.size(), false);
   std::size_t output_lines = 0;
-  // The motion blocks a spline dialect (sinumerik: one a control point after
-  // the first) prints for these pieces, G1 pieces one a move; against the
-  // G1 moves they replace.
+  // The motion blocks of the whole program as a spline dialect (sinumerik:
+  // one a control point after the first) prints it: a cubic piece its
+  // control points - 1, a G1 piece or a run passed through one a move;
+  // against the program's G1 moves.
   std::size_t spline_blocks = 0, input_moves = 0;
   for (std::size_t r = 0; r < toolpath.runs.size(); ++r) {
-    if (!ShouldReplaceRun(fit.runs[r], toolpath.runs[r], kMinRunMoves)) continue;
+    input_moves += toolpath.runs[r].num_moves();
+    replaced[r] = ShouldReplaceRun(fit.runs[r], toolpath.runs[r], kMinRunMoves);
+    if (!replaced[r]) {
+      spline_blocks += toolpath.runs[r].num_moves();
+      continue;
+    }
     RunOutput out;
     if (Status s = BuildRunOutput(program, r, fit.runs[r], options, dialect, &out); !s.ok()) {
       return s;
@@ -54,26 +59,22 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
     MergeToleranceCheck(out.check, &total);
     output_lines += out.lines.size();
     for (const FittedPiece& p : fit.runs[r].pieces) {
-      pieces.push_back({p.curve, p.feed_mm_per_min, replaced.runs.size()});
       spline_blocks += static_cast<std::size_t>(p.curve.NumControlPoints() - 1);
     }
-    input_moves += toolpath.runs[r].num_moves();
-    replaced.runs.push_back(toolpath.runs[r]);
   }
   const auto t1 = std::chrono::steady_clock::now();
-  EvaluationOptions eval_options = options.EvaluationFor();
-  const MachineLimits& limits = options.machine;
-  const PathEvaluation before = EvaluateToolPath(replaced, eval_options, limits);
-  eval_options.station_spacing_mm = before.station_spacing_mm;  // the output seen alike
-  const PathEvaluation after = EvaluateSplinePath(pieces, eval_options, limits,
-                                                  toolpath.source_name);
+  // Input and output over the whole program (pipeline/program_evaluation.h),
+  // so every point of a sweep is judged on the same input.
+  const ProgramEvaluation evaluation = EvaluateFittedProgram(toolpath, fit, replaced, options);
+  const PathEvaluation& before = evaluation.before;
+  const PathEvaluation& after = evaluation.after;
   const double eval_s = Seconds(t1);
 
   const RunFitStats& st = fit.totals;
   const double points = static_cast<double>(st.input_points);
   metrics->values = {
       {"input_points", points},
-      {"fitted_runs", static_cast<double>(replaced.runs.size())},
+      {"fitted_runs", static_cast<double>(evaluation.replaced_runs)},
       {"control_points", static_cast<double>(st.control_points)},
       {"control_points_per_point", points > 0 ? st.control_points / points : 0.0},
       {"output_lines", static_cast<double>(output_lines)},
