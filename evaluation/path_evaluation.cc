@@ -139,8 +139,15 @@ PathEvaluation EvaluateToolPath(const ToolPath& path, const EvaluationOptions& o
   std::vector<std::vector<std::size_t>> kept(path.runs.size());
   std::vector<Polyline> reduced(path.runs.size());
   ParallelFor(path.runs.size(), options.threads, [&](std::size_t r) {
-    kept[r] = ReducePoints(path.runs[r].points_mm, options.merge_distance_mm);
-    reduced[r] = Gather(path.runs[r].points_mm, kept[r]);
+    const Polyline& points = path.runs[r].points_mm;
+    kept[r] = ReducePoints(points, options.merge_distance_mm);
+    // A run of zero-length moves only (its ends kept, both at one place) is
+    // one point: no length, nothing to difference.
+    if (kept[r].size() == 2 &&
+        (points[kept[r][1]] - points[kept[r][0]]).norm() < options.merge_distance_mm) {
+      kept[r].pop_back();
+    }
+    reduced[r] = Gather(points, kept[r]);
   });
   out.station_spacing_mm = options.station_spacing_mm;
   if (out.station_spacing_mm == 0.0) {

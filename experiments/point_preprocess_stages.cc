@@ -7,6 +7,7 @@
 
 #include "base/atomic_file.h"
 #include "experiments/point_stages.h"
+#include "pipeline/corner_breaks.h"
 #include "pipeline/preprocess.h"
 
 namespace tpfit {
@@ -97,7 +98,11 @@ Status RunPreprocessStage(const StageContext& context, PointMetrics* metrics) {
   PreprocessStats total;
   std::size_t soft_breaks = 0;
   std::map<std::string, std::size_t> by_source;
-  std::string csv = "run,pos,index,x_mm,y_mm,z_mm,hbp_source,soft_break,subsection\n";
+  // The span method's hard breaks (corners and feed changes,
+  // pipeline/corner_breaks.h) on the same points, beside the paper's classes.
+  std::size_t span_breaks = 0;
+  std::string csv =
+      "run,pos,index,x_mm,y_mm,z_mm,hbp_source,soft_break,subsection,span_break\n";
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const PreprocessedRun& pre = runs[r];
     AccumulatePreprocessStats(pre.stats, &total);
@@ -108,15 +113,29 @@ Status RunPreprocessStage(const StageContext& context, PointMetrics* metrics) {
       if (!sub.ends_at_hbp) soft[sub.last] = 1;
       for (std::size_t k = sub.first; k <= sub.last; ++k) sub_of[k] = s;
     }
+    std::vector<std::size_t> feed_changes;
+    for (std::size_t i = 0; i < pre.hbp.tags.size(); ++i) {
+      if (pre.hbp.tags[i].source == HbpSource::kFeedChange) feed_changes.push_back(i);
+    }
+    std::vector<int> corner(pre.reduced_points.size(), 0);
+    const std::vector<std::size_t> breaks =
+        IdentifyCornerBreaks(pre.reduced_points, feed_changes, context.options.tolerance_mm,
+                             context.options.span.corners);
+    for (std::size_t b : breaks) {
+      if (b == 0 || b + 1 == pre.reduced_points.size()) continue;  // run ends
+      corner[b] = 1;
+      ++span_breaks;
+    }
     for (std::size_t k = 0; k < pre.reduced_points.size(); ++k) {
       soft_breaks += soft[k];
       const HbpSource source = pre.hbp.tags[k].source;
       if (source != HbpSource::kNone) ++by_source[HbpSourceName(source)];
       if (!context.write_artifacts) continue;
       const Eigen::Vector3d& p = pre.reduced_points[k];
-      AppendRow(&csv, "%zu,%zu,%zu,%.6f,%.6f,%.6f,%s,%d,%zu\n", r, k, pre.hbp.reduced_indices[k],
-                p.x(), p.y(), p.z(), source == HbpSource::kNone ? "" : HbpSourceName(source),
-                soft[k], sub_of[k]);
+      AppendRow(&csv, "%zu,%zu,%zu,%.6f,%.6f,%.6f,%s,%d,%zu,%d\n", r, k,
+                pre.hbp.reduced_indices[k], p.x(), p.y(), p.z(),
+                source == HbpSource::kNone ? "" : HbpSourceName(source), soft[k], sub_of[k],
+                corner[k]);
     }
   }
   metrics->values = {
@@ -127,6 +146,7 @@ Status RunPreprocessStage(const StageContext& context, PointMetrics* metrics) {
       {"hbps", static_cast<double>(total.num_hbps)},
       {"soft_breaks", static_cast<double>(soft_breaks)},
       {"subsections", static_cast<double>(total.num_subsections)},
+      {"span_breaks", static_cast<double>(span_breaks)},
   };
   for (const auto& [source, n] : by_source) {
     metrics->values.push_back({"hbps_" + source, static_cast<double>(n)});

@@ -88,6 +88,11 @@ def plot_hbp(out_dir, rows, axes):
                 ax.scatter([float(p["x_mm"]) for p in sel], [float(p["y_mm"]) for p in sel],
                            s=14, c=color, marker=marker, label=f"HBP {source} ({len(sel)})",
                            zorder=3)
+        corners = [p for p in pts if p.get("span_break") == "1"]
+        if corners:
+            ax.scatter([float(p["x_mm"]) for p in corners], [float(p["y_mm"]) for p in corners],
+                       s=46, facecolors="none", edgecolors="k", linewidths=0.7,
+                       label=f"span method hard break ({len(corners)})", zorder=4)
         soft = [p for p in pts if p["soft_break"] == "1"]
         if soft:
             ax.scatter([float(p["x_mm"]) for p in soft], [float(p["y_mm"]) for p in soft], s=10,

@@ -2,9 +2,10 @@
 # compound breaks, long lines, feed changes) and soft breaks (cuts of
 # subsections longer than max_points) on real V-carve paths, where all of
 # them occur: the whole LinuxCNC V-carve lettering job (66 runs) and the first 20
-# runs of a Carbide Create V-carve. Preprocessing only, no smoothing: the
-# HBPs are the paper's step, so the paper method's rules are shown (the span
-# method's corner breaks show in the fit figures' counts).
+# runs of a Carbide Create V-carve. Preprocessing only, no smoothing. Both
+# methods on the same points: the paper's rules by class, and the span
+# default's hard breaks (its corner test and feed changes, column
+# span_breaks) as open circles.
 name: fig3_8_hbp
 description: HBP classes and soft breaks on two real V-carve paths (stage preprocess)
 stage: preprocess

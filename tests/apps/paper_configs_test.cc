@@ -1,9 +1,9 @@
 // Each paper config shows the step it is named after (issue: paper
 // figures): run through `tpfit sweep` as committed, its table must show
-// soft breaks and every HBP class for fig3_8, one subsection for fig4 (and
-// the three smoothing solvers agreeing), one subsection per fit for fig5,
-// and blends for fig9_10 in both methods; the two-sided band holds in
-// every fit row.
+// soft breaks, every HBP class and the span method's breaks for fig3_8,
+// one subsection for fig4 (and the three smoothing solvers agreeing), one
+// subsection per fit for fig5, and blends for fig9_10 in both methods; the
+// two-sided band holds in every fit row.
 
 #include <gtest/gtest.h>
 
@@ -89,8 +89,10 @@ void ExpectBandHolds(const std::vector<Row>& rows) {
 TEST(PaperConfigs, Fig3And8ShowSoftBreaksAndEveryHbpClass) {
   const std::vector<Row> rows = RunConfig("fig3_8_hbp");
   ASSERT_FALSE(rows.empty());
-  double soft = 0, absolute = 0, compound = 0, long_line = 0;
+  double soft = 0, absolute = 0, compound = 0, long_line = 0, span = 0, hbps = 0;
   for (const Row& r : rows) {
+    span += Number(r, "span_breaks");
+    hbps += Number(r, "hbps");
     soft += Number(r, "soft_breaks");
     absolute += Number(r, "hbps_absolute");
     compound += Number(r, "hbps_compound");
@@ -100,6 +102,9 @@ TEST(PaperConfigs, Fig3And8ShowSoftBreaksAndEveryHbpClass) {
   EXPECT_GT(absolute, 0);
   EXPECT_GT(compound, 0);
   EXPECT_GT(long_line, 0);
+  // The span method's breaks are drawn beside them, and are fewer.
+  EXPECT_GT(span, 0);
+  EXPECT_LT(span, hbps);
 }
 
 TEST(PaperConfigs, Fig4SmoothsOneSubsectionAndItsSolversAgree) {

@@ -118,6 +118,20 @@ TEST(PathEvaluation, RunsAreEvaluatedSeparatelyAndCombined) {
   EXPECT_LT(e.total.mean_curvature_per_mm, 0.2);
 }
 
+// A run of zero-length moves only (every point at one place) is one point:
+// no length, no differences; the other runs are evaluated as usual.
+TEST(PathEvaluation, RunOfZeroLengthMovesIsOnePoint) {
+  const Polyline line = StraightLine({0, 0, 0}, {10, 0, 0}, 20).points;
+  const Polyline still(5, Eigen::Vector3d(1, 2, 3));
+  const PathEvaluation e =
+      EvaluateToolPath(PathOf({still, line}), EvaluationOptions(), MachineLimits());
+  ASSERT_EQ(e.runs.size(), 2u);
+  EXPECT_EQ(e.runs[0].samples.size(), 1u);
+  EXPECT_EQ(e.runs[0].metrics.length_mm, 0.0);
+  EXPECT_EQ(e.runs[0].metrics.cycle_time_s, 0.0);
+  EXPECT_NEAR(e.total.length_mm, 10.0, 1e-9);
+}
+
 TEST(PathEvaluation, ExtraCornersMapOntoReducedPoints) {
   Polyline p = StraightLine({0, 0, 0}, {10, 0, 0}, 11).points;
   p.insert(p.begin() + 5, p[5] + Eigen::Vector3d(1e-5, 0, 0));  // dropped by reduction
