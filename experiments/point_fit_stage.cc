@@ -98,6 +98,7 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
       {"cycle_time_out_s", after.total.cycle_time_s},
       {"hbps", static_cast<double>(st.hbps)},
       {"subsections", static_cast<double>(st.subsections)},
+      {"soft_breaks", static_cast<double>(st.soft_breaks)},
       {"blends", static_cast<double>(st.blends)},
       {"blend_failures", static_cast<double>(st.blend_failures)},
       {"polyline_subsections", static_cast<double>(st.polyline_subsections)},

@@ -5,7 +5,7 @@
 # insole (gSender example, about 3,600 moves over a doubly curved surface),
 # at 0.02 mm (about 2 eps of this file's CAM chordal tolerance, 0.0067 mm x
 # 3: under the two-sided band the fit needs room to smooth). The table
-# counts hard breaks, subsections (soft breaks), blends, fallbacks and G2
+# counts hard breaks, subsections, soft breaks, blends, fallbacks and G2
 # defects (blend failures).
 name: fig9_10_curvature
 description: curvature before/after fitting on a real 3-D surface finish, both methods
