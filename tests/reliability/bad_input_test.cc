@@ -22,11 +22,11 @@ namespace {
 namespace fs = std::filesystem;
 using testing::ChildResult;
 using testing::RunTpfit;
+using testing::kExitInvalidInput;
+using testing::kExitIoError;
+using testing::kExitUsage;
+using testing::kTimeoutSeconds;
 
-constexpr double kTimeoutSeconds = 120.0;  // a hang shows as a timeout
-constexpr int kExitInvalidInput = 2;       // Status::ExitCode of kInvalidInput
-constexpr int kExitIoError = 3;
-constexpr int kExitUsage = 1;
 
 const fs::path kBadDir = fs::path(TPFIT_TEST_DATA_DIR) / "bad";
 

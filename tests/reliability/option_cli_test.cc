@@ -19,10 +19,11 @@ namespace {
 namespace fs = std::filesystem;
 using testing::ChildResult;
 using testing::RunTpfit;
+using testing::kExitInvalidInput;
+using testing::kExitIoError;
+using testing::kExitUsage;
+using testing::kTimeoutSeconds;
 
-constexpr double kTimeoutSeconds = 120.0;
-constexpr int kExitUsage = 1;
-constexpr int kExitInvalidInput = 2;
 const std::string kInput =
     std::string(TPFIT_DATA_DIR) + "/gcode/ledfloor_fusion360_small_contour.nc";
 

@@ -22,11 +22,11 @@ namespace {
 namespace fs = std::filesystem;
 using testing::ChildResult;
 using testing::RunTpfit;
+using testing::kExitInvalidInput;
+using testing::kExitIoError;
+using testing::kExitUsage;
+using testing::kTimeoutSeconds;
 
-constexpr double kTimeoutSeconds = 120.0;
-constexpr int kExitUsage = 1;
-constexpr int kExitInvalidInput = 2;
-constexpr int kExitIoError = 3;
 
 // An arc of `n` G1 moves of radius 20 mm printed with `decimals`, from a
 // rapid to its start; `tail` follows the run.

@@ -11,6 +11,13 @@
 
 namespace tpfit::testing {
 
+// The CLI's exit codes (README: 1 usage, 2 bad input, 3 I/O error) and the
+// timeout after which a child counts as hung.
+constexpr int kExitUsage = 1;
+constexpr int kExitInvalidInput = 2;
+constexpr int kExitIoError = 3;
+constexpr double kTimeoutSeconds = 120.0;
+
 struct ChildResult {
   int exit_code = -1;     // valid when !signalled && !timed_out
   bool signalled = false;  // ended by a signal (a crash, or our SIGKILL)
