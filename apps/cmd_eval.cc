@@ -11,11 +11,11 @@
 #include "apps/command_registry.h"
 #include "apps/common_flags.h"
 #include "apps/option_flags.h"
-#include "pipeline/program_evaluation.h"
 #include "base/plot_runner.h"
 #include "evaluation/evaluation_writer.h"
 #include "evaluation/path_evaluation.h"
 #include "io/gcode_reader.h"
+#include "pipeline/program_evaluation.h"
 
 // Spellings of registry keys (apps/option_flags.h); the defaults shown are
 // the registry's.
@@ -91,7 +91,8 @@ int RunEval(const std::vector<std::string>& positional) {
       std::fprintf(stderr, "tpfit eval: run %zu/%zu\n", done, total);
     }
   };
-  const std::vector<std::vector<std::size_t>> corners = InputShapeCorners(program.toolpath, options.threads);
+  const std::vector<std::vector<std::size_t>> corners =
+      InputShapeCorners(program.toolpath, options.threads);
   const PathEvaluation evaluation =
       EvaluateToolPath(program.toolpath, options, limits, &corners, progress);
   if (Status s = WriteEvaluationOutputs(evaluation, out_dir); !s.ok()) return Fail(s);
