@@ -100,7 +100,8 @@ void AddCeresFitterRows(const std::string& prefix, Outer outer, std::vector<FitO
   t->push_back(Bool(SUB_FIELD(scale_energy_weights),
                     "read the energy weights as dimensionless (scaled per request)"));
   t->push_back(Choice(SUB_FIELD(weight_scaling),
-                      {EnergyWeightScaling::kLengthPowers, EnergyWeightScaling::kSimilarity},
+                      {EnergyWeightScaling::kLengthPowers, EnergyWeightScaling::kSimilarity,
+                       EnergyWeightScaling::kPerPoint},
                       EnergyWeightScalingName, "how dimensionless weights are scaled"));
   t->push_back(Bool(SUB_FIELD(warm_start_parameters),
                     "each knot vector starts from the re-projected parameters"));
@@ -273,6 +274,8 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
                    "span method: halvings of a span whose fit misses"));
   t->push_back(Int(KEY_FIELD(span.min_split_points), Closed(2, 1000000),
                    "span method: least points of each half"));
+  t->push_back(Bool(KEY_FIELD(span.straight_lines),
+                    "a span within the band of its chord is one straight move"));
   t->push_back(Double(KEY_FIELD(span.max_curvature_ratio), Closed(1e-3, 1e6),
                       "span method: reject a span fit sharper than this x its points' curvature "
                       "(plus the band's own 8 d / h^2)"));

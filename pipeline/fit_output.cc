@@ -125,8 +125,10 @@ Status BuildRunOutput(const Program& program, std::size_t run_index, const RunFi
 
 bool ShouldReplaceRun(const RunFitResult& fit, const G1Run& run, int min_run_moves) {
   if (run.num_moves() < static_cast<std::size_t>(std::max(0, min_run_moves))) return false;
+  // Worth writing when some piece is a fit (a cubic, or a straight span in
+  // one move); a run of G1 fallbacks only is the input again.
   for (const FittedPiece& p : fit.pieces) {
-    if (p.curve.degree >= 2) return true;
+    if (p.curve.degree >= 2 || p.kind == FittedPiece::Kind::kLine) return true;
   }
   return false;
 }

@@ -33,8 +33,9 @@ struct RunOutput {
 // hence callers keep a margin.
 double ControlPointPrintingErrorMm(const GcodeFormat& format);
 
-// Whether a fitted run replaces its G1 blocks: it has at least one spline
-// piece (degree >= 2; any fitter's) and at least `min_run_moves` moves.
+// Whether a fitted run replaces its G1 blocks: it has at least one fitted
+// piece (a spline of degree >= 2, any fitter's, or a straight span written
+// as one move) and at least `min_run_moves` moves.
 // Otherwise it passes through unchanged.
 bool ShouldReplaceRun(const RunFitResult& fit, const G1Run& run, int min_run_moves);
 

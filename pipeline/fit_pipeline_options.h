@@ -72,7 +72,15 @@ struct SpanMethodOptions {
   // A span fit is rejected when its max curvature exceeds this multiple of
   // the points' own discrete curvature (dimensionless): a curve may loop or
   // kink inside a wide band, and one sharper than its input gains nothing.
-  double max_curvature_ratio = 1.5;
+  // 3, not 1.5: measured at 2 eps (sinumerik), 1.5 left most of the
+  // butterfly's spans G1 (866 blocks, 3.05 moves per block at 3 against
+  // 2.28) and a third more of the insole (1.65 -> 1.88 moves per block),
+  // while the kinks it exists for run at 10-100x the points' curvature.
+  double max_curvature_ratio = 3.0;
+  // A span (or half) whose every point lies within the band of the chord
+  // between its ends is written as that one straight move: a cubic would
+  // cost its control points in blocks for the same straight path.
+  bool straight_lines = true;
   // The C2 fitter of whole spans: similarity-invariant energy scaling
   // (solvers/energy_weight_scaling.h) and a cap sized for long spans.
   CeresCurveFitterOptions c2_fit = DefaultSpanC2FitOptions();

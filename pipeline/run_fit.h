@@ -17,9 +17,11 @@
 
 namespace tpfit {
 
-// One output piece: a cubic (fitted or blend) or a degree-1 polyline.
+// One output piece: a cubic (fitted or blend), a degree-1 polyline (the
+// original points, a fallback) or one straight line replacing a span whose
+// every point lies within the band of its chord.
 struct FittedPiece {
-  enum class Kind { kSubsection, kBlend, kPolyline };
+  enum class Kind { kSubsection, kBlend, kPolyline, kLine };
   Kind kind = Kind::kSubsection;
   BSplineCurve curve;
   double feed_mm_per_min = 0.0;
@@ -36,6 +38,7 @@ struct RunFitStats {
   std::size_t cubic_subsections = 0;  // fitted (smoothed or direct)
   std::size_t direct_fallbacks = 0;
   std::size_t polyline_subsections = 0;
+  std::size_t line_subsections = 0;  // spans within the band of their chord: one straight move
   std::size_t smoothing_scaled = 0;  // subsections whose smoothing was scaled back
   // Rejections per stage and cause: no usable curve, direction (a) points
   // to curve, direction (b) curve to polyline (a subsection counts once per

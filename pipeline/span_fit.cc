@@ -48,6 +48,19 @@ double SampledMaxCurvature(const BSplineCurve& c) {
   return k;
 }
 
+// True when every point of [a, b] lies within `tolerance_mm` of the chord
+// from point a to point b. Then the chord is inside the band both ways: the
+// polyline runs from one end of the chord to the other, so every chord point
+// has a polyline point projecting onto it, no farther than the farthest
+// vertex (the distance to a line is convex along each segment).
+bool WithinBandOfChord(const std::vector<Eigen::Vector3d>& p, std::size_t a, std::size_t b,
+                       double tolerance_mm) {
+  for (std::size_t i = a + 1; i < b; ++i) {
+    if (!(PointSegmentDistance(p[i], p[a], p[b]) <= tolerance_mm)) return false;
+  }
+  return (p[b] - p[a]).norm() > 0.0;
+}
+
 struct RangeFitter {
   const RunPlan& plan;
   const FitPipelineOptions& options;
@@ -110,6 +123,17 @@ struct RangeFitter {
   void FitRange(std::size_t a, std::size_t b, const std::optional<Eigen::Vector3d>& start_tangent,
                 const std::optional<Eigen::Vector3d>& end_tangent, int depth) {
     ++out->stats.subsections;
+    // Only a whole span: its ends are corners or run ends, so the line
+    // meets its neighbours as the input did; a half would meet the other
+    // half at a tangent estimated from the points, not the chord's.
+    if (options.span.straight_lines && depth == 0 && b - a >= 2 &&
+        WithinBandOfChord(plan.pre.reduced_points, a, b, options.FitToleranceMm())) {
+      ++out->stats.line_subsections;
+      out->pieces.push_back(Piece(
+          FittedPiece::Kind::kLine,
+          PolylineCurve({plan.pre.reduced_points[a], plan.pre.reduced_points[b]}), a, b));
+      return;
+    }
     std::string why = "fewer than 3 points";
     if (b - a >= 2) {
       std::optional<BSplineCurve> c = TryFit(a, b, start_tangent, end_tangent, &why);

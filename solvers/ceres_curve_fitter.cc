@@ -22,10 +22,13 @@ std::vector<double> GlobalKnots(KnotStrategy strategy, const std::vector<double>
                                               : UniformCubicKnots(num_control_points);
 }
 
-// New knots for the spans holding points whose residual exceeds the tolerance.
-std::vector<double> RefinedKnots(const CeresCurveFitterOptions& options,
-                                 const std::vector<double>& knots,
-                                 const ControlPointFitOutput& fit, double tolerance_mm) {
+// New knot values for the spans holding points whose residual exceeds the
+// tolerance, and for the end spans whose imposed tangent came out reversed:
+// a coarse cubic through a turning end cannot hold that tangent, a finer one
+// near that end can.
+std::vector<double> RefinedKnotValues(const CeresCurveFitterOptions& options,
+                                      const std::vector<double>& knots,
+                                      const ControlPointFitOutput& fit, double tolerance_mm) {
   std::vector<int> spans;
   std::vector<double> worst_u;
   std::vector<double> worst_r;
@@ -54,7 +57,16 @@ std::vector<double> RefinedKnots(const CeresCurveFitterOptions& options,
       if (worst_u[k] > lo + margin && worst_u[k] < hi - margin) values[k] = worst_u[k];
     }
   }
-  return InsertKnotValues(knots, values);
+  const int first_span = kCubicDegree;
+  const int last_span = static_cast<int>(knots.size()) - kCubicDegree - 2;
+  for (const auto& [reversed, span] : {std::pair{fit.start_tangent_reversed, first_span},
+                                       std::pair{fit.end_tangent_reversed, last_span}}) {
+    if (reversed && std::find(spans.begin(), spans.end(), span) == spans.end()) {
+      values.push_back(0.5 * (knots[span] + knots[span + 1]));
+    }
+  }
+  std::sort(values.begin(), values.end());
+  return values;
 }
 
 std::string Describe(const char* what, int rounds, int control_points, double max_mm,
@@ -132,7 +144,7 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
       length += (input.points[i] - input.points[i - 1]).norm();
     }
     fit_options = WithScaledEnergyWeights(options_.fit, request.tolerance_mm, length,
-                                          options_.weight_scaling);
+                                          options_.weight_scaling, input.points.size());
   }
   if (options_.stop_rounds_at_tolerance) fit_options.target_residual_mm = request.tolerance_mm;
   for (int round = 1;; ++round) {
@@ -140,12 +152,14 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     result.iterations = round;
     result.curve = fit.curve;
     result.reported_max_error_mm = fit.max_residual_mm;
-    if (!fit.usable) {
+    const bool reversed = fit.start_tangent_reversed || fit.end_tangent_reversed;
+    if (!fit.usable && !(reversed && options_.knot_strategy == KnotStrategy::kAdaptive &&
+                         round < options_.max_rounds)) {
       result.message = fit.message;
       return finish(result);
     }
     num_cp = fit.curve.NumControlPoints();
-    if (fit.max_residual_mm <= request.tolerance_mm) {
+    if (fit.usable && fit.max_residual_mm <= request.tolerance_mm) {
       result.usable = true;
       return finish(result);
     }
@@ -156,7 +170,8 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     }
     std::vector<double> next;
     if (options_.knot_strategy == KnotStrategy::kAdaptive) {
-      next = RefinedKnots(options_, input.knots, fit, request.tolerance_mm);
+      next = InsertKnotValues(input.knots,
+                              RefinedKnotValues(options_, input.knots, fit, request.tolerance_mm));
     } else {
       const int grown = std::max(num_cp + 1, static_cast<int>(std::ceil(num_cp * options_.growth_factor)));
       next = GlobalKnots(options_.knot_strategy, chord_parameters, grown);

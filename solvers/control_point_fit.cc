@@ -257,12 +257,13 @@ ControlPointFitOutput FitControlPoints(const ControlPointFitOptions& options,
   }
   const int n = state.num_control_points;
   const auto& cp = out.curve.control_points;
-  if (input.start_tangent && input.start_tangent->dot(cp[1] - cp[0]) <= options.min_tangent_handle_mm) {
-    out.message = "start tangent reversed or degenerate (handle <= min_tangent_handle_mm)";
-    return out;
-  }
-  if (input.end_tangent && input.end_tangent->dot(cp[n - 1] - cp[n - 2]) <= options.min_tangent_handle_mm) {
-    out.message = "end tangent reversed or degenerate (handle <= min_tangent_handle_mm)";
+  out.start_tangent_reversed =
+      input.start_tangent && input.start_tangent->dot(cp[1] - cp[0]) <= options.min_tangent_handle_mm;
+  out.end_tangent_reversed =
+      input.end_tangent && input.end_tangent->dot(cp[n - 1] - cp[n - 2]) <= options.min_tangent_handle_mm;
+  if (out.start_tangent_reversed || out.end_tangent_reversed) {
+    out.message = std::string(out.start_tangent_reversed ? "start" : "end") +
+                  " tangent reversed or degenerate (handle <= min_tangent_handle_mm)";
     return out;
   }
   out.usable = true;

@@ -113,6 +113,11 @@ struct ControlPointFitInput {
 struct ControlPointFitOutput {
   bool usable = false;
   std::string message;  // why not usable
+  // Unusable only because an imposed end tangent came out reversed or
+  // degenerate (the solve itself succeeded; more knots near that end can
+  // cure it).
+  bool start_tangent_reversed = false;
+  bool end_tangent_reversed = false;
   BSplineCurve curve;
   std::vector<double> parameters;    // final u_i (re-projected unless no rounds)
   std::vector<double> residuals_mm;  // |C(u_i) - x_i| at the final u_i

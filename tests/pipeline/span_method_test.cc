@@ -69,5 +69,56 @@ TEST(SpanMethod, ThePaperMethodStaysSelectableAndKeepsItsSubsections) {
   EXPECT_LT(span.stats.control_points, paper.stats.control_points);
 }
 
+// A zigzag raster: rows 20 mm long, 0.5 mm apart, each row 101 points with
+// up to `noise` mm of sideways noise; the turnarounds are corners.
+G1Run NoisyRaster(double noise) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-noise, noise);
+  G1Run run;
+  for (int row = 0; row < 4; ++row) {
+    for (int i = 0; i <= 100; ++i) {
+      const double x = row % 2 == 0 ? 0.2 * i : 20.0 - 0.2 * i;
+      const bool end = i == 0 || i == 100;  // the corners stay exact
+      run.points_mm.emplace_back(x, 0.5 * row + (end ? 0.0 : u(rng)), end ? 0.0 : u(rng));
+    }
+  }
+  run.feed_mm_per_min.assign(run.points_mm.size() - 1, 1000.0);
+  return run;
+}
+
+// A row whose points all lie within the band of its chord is one straight
+// move: a cubic would cost four blocks for the same straight path. With the
+// noise above the band it is fitted as before.
+TEST(SpanMethod, ARowWithinTheBandOfItsChordIsOneStraightMove) {
+  const G1Run quiet = NoisyRaster(0.004);
+  const RunFitResult fit = Fit(quiet, FitMethod::kSpan, 0.01);
+  std::size_t lines = 0;
+  for (const FittedPiece& p : fit.pieces) {
+    if (p.kind != FittedPiece::Kind::kLine) continue;
+    ++lines;
+    ASSERT_EQ(p.curve.degree, 1);
+    ASSERT_EQ(p.curve.NumControlPoints(), 2);
+    EXPECT_EQ(p.last_point - p.first_point, 100u);
+    // Both ways, by independent code: the row's points to the line, and the
+    // line against the row's polyline.
+    const std::vector<Eigen::Vector3d> row(quiet.points_mm.begin() + p.first_point,
+                                           quiet.points_mm.begin() + p.last_point + 1);
+    for (double d : DistancesToCurve(p.curve, row)) EXPECT_LE(d, 0.01);
+    const PolylineDistanceField field(row);
+    for (int i = 0; i <= 2000; ++i) {
+      EXPECT_LE(field.Distance(p.curve.Evaluate(i / 2000.0)), 0.01);
+    }
+  }
+  EXPECT_EQ(lines, 4u);
+  EXPECT_EQ(fit.stats.line_subsections, 4u);
+  // Off by twice the band: no row is straight within it.
+  const RunFitResult rough = Fit(NoisyRaster(0.02), FitMethod::kSpan, 0.01);
+  EXPECT_EQ(rough.stats.line_subsections, 0u);
+  FitPipelineOptions off;
+  off.span.straight_lines = false;
+  const auto fitter = MakeFitter(off.fitter, off.C2FitOptions());
+  EXPECT_EQ(FitRun(quiet, off, *fitter).stats.line_subsections, 0u);
+}
+
 }  // namespace
 }  // namespace tpfit

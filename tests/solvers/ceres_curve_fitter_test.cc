@@ -100,6 +100,45 @@ TEST(CeresCurveFitter, HonoursRequestedEndTangents) {
   EXPECT_LE(MaxIndependentDistance(r.curve, request.points), kTightToleranceMm);
 }
 
+// A hairpin: 0.2 mm along +x, a half turn of radius 0.3 mm, 10 mm back
+// along -x, points every 0.05 mm.
+std::vector<Eigen::Vector3d> Hairpin() {
+  constexpr double kStep = 0.05, kStub = 0.2, kRadius = 0.3, kBack = 10.0;
+  std::vector<Eigen::Vector3d> p;
+  for (double x = 0.0; x < kStub; x += kStep) p.emplace_back(x, 0.0, 0.0);
+  for (double a = 0.0; a < M_PI; a += kStep / kRadius) {
+    p.emplace_back(kStub + kRadius * std::sin(a), kRadius - kRadius * std::cos(a), 0.0);
+  }
+  for (double x = kStub; x > kStub - kBack; x -= kStep) p.emplace_back(x, 2.0 * kRadius, 0.0);
+  return p;
+}
+
+// A coarse first cubic cannot hold the start tangent (+x) of a path that
+// soon turns back: its least-squares handle comes out reversed. That is a
+// reason to add knots near that end, not to give up on the whole piece
+// (the span method fits long spans from a few knots: the butterfly at
+// 0.01 mm lost 35 span fits this way).
+TEST(CeresCurveFitter, ReversedEndHandlesOfACoarseRoundAreRefinedNotFatal) {
+  FitRequest request = RequestFor(Hairpin(), kTightToleranceMm);
+  request.start_tangent = Eigen::Vector3d(1.0, 0.0, 0.0);
+  CeresCurveFitterOptions options;
+  options.initial_control_points = 4;
+  options.max_rounds = 60;
+  options.max_control_points = 400;
+  // The premise: four control points reverse the handle.
+  CeresCurveFitterOptions one_round = options;
+  one_round.max_rounds = 1;
+  const FitResult coarse = CeresCurveFitter(one_round).Fit(request);
+  ASSERT_FALSE(coarse.usable);
+  ASSERT_NE(coarse.message.find("reversed"), std::string::npos) << coarse.message;
+  const FitResult r = CeresCurveFitter(options).Fit(request);
+  ASSERT_TRUE(r.usable) << r.message;
+  Eigen::Vector3d d0[2];
+  r.curve.EvaluateDerivatives(0.0, 1, d0);
+  EXPECT_GT(d0[1].normalized().dot(*request.start_tangent), 1.0 - 1e-12);
+  EXPECT_LE(MaxIndependentDistance(r.curve, request.points), kTightToleranceMm);
+}
+
 TEST(CeresCurveFitter, FreeEndsAreNotPinnedButStayWithinTolerance) {
   const auto noisy = AddGaussianNoise(CircleArc(5.0, 2.0, 80).points, 0.003, 5);
   FitRequest request = RequestFor(noisy, 0.01);

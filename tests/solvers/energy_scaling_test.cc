@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
+#include "geometry/point_curve_distance.h"
 #include "solvers/ceres_curve_fitter.h"
 
 namespace tpfit {
@@ -77,6 +79,53 @@ TEST(EnergyWeightScaling, LengthPowersAreNotScaleInvariant) {
   const BSplineCurve base = FitAt(1.0, o);
   const BSplineCurve scaled = FitAt(10.0, o);
   EXPECT_GT(MaxControlPointGap(base, scaled, 10.0), 1e-3);
+}
+
+TEST(EnergyWeightScaling, PerPointScalingGivesTheSameFitScaled) {
+  const CeresCurveFitterOptions o = Options(EnergyWeightScaling::kPerPoint, 1e3);
+  const BSplineCurve base = FitAt(1.0, o);
+  for (double lambda : {0.1, 10.0}) {
+    const BSplineCurve scaled = FitAt(lambda, o);
+    EXPECT_LT(MaxControlPointGap(base, scaled, lambda), 1e-6) << "lambda " << lambda;
+  }
+  const BSplineCurve unfaired = FitAt(1.0, Options(EnergyWeightScaling::kPerPoint, 0.0));
+  EXPECT_GT(MaxControlPointGap(base, unfaired, 1.0), 1e-3);
+}
+
+// `periods` periods of a sine (amplitude 1 mm, period 4 mm), 40 points and 10
+// uniform knot spans per period: a longer piece is the same shape repeated.
+double FairingDeviationOfSine(int periods, EnergyWeightScaling scaling, double bend) {
+  std::vector<Eigen::Vector3d> p;
+  const int n = 40 * periods;
+  for (int i = 0; i <= n; ++i) {
+    const double x = 4.0 * periods * i / n;
+    p.emplace_back(x, std::sin(x * M_PI / 2.0), 0.0);
+  }
+  CeresCurveFitterOptions o = Options(scaling, bend);
+  o.fit.stretch_weight = 0.0;
+  o.initial_control_points = 10 * periods + 3;
+  o.max_control_points = o.initial_control_points;
+  FitRequest r;
+  r.points = p;
+  r.tolerance_mm = 0.05;
+  const FitResult f = CeresCurveFitter(o).Fit(r);
+  EXPECT_EQ(f.curve.NumControlPoints(), o.initial_control_points) << f.message;
+  const std::vector<double> d = DistancesToCurve(f.curve, p);
+  return *std::max_element(d.begin(), d.end());
+}
+
+// The similarity factor is scale free but not length free: against a mean
+// data term its local fairing grows with the square of the point count, so
+// the same weight flattens a long piece of a repeated shape far more than a
+// short one. The per-point factor fairs both alike.
+TEST(EnergyWeightScaling, PerPointScalingFairsAShortAndALongPieceAlike) {
+  const double short_pp = FairingDeviationOfSine(2, EnergyWeightScaling::kPerPoint, 1e3);
+  const double long_pp = FairingDeviationOfSine(8, EnergyWeightScaling::kPerPoint, 1e3);
+  EXPECT_GT(short_pp, 1e-3);  // the weight does fair
+  EXPECT_NEAR(long_pp / short_pp, 1.0, 0.25);
+  const double short_sim = FairingDeviationOfSine(2, EnergyWeightScaling::kSimilarity, 0.1);
+  const double long_sim = FairingDeviationOfSine(8, EnergyWeightScaling::kSimilarity, 0.1);
+  EXPECT_GT(long_sim / short_sim, 3.0);
 }
 
 }  // namespace
