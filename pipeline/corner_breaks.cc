@@ -39,11 +39,16 @@ std::vector<std::size_t> IdentifyCornerBreaks(const std::vector<Eigen::Vector3d>
   const std::size_t n = points.size();
   std::vector<std::size_t> breaks;
   if (n == 0) return breaks;
-  std::vector<char> is_break(n, 0);
-  is_break[0] = is_break[n - 1] = 1;
+  // Run ends and feed changes bound the wide chords; corners found on the
+  // way do not: a chord cut short at a noise-made break is rotated more by
+  // the next point's noise, and the breaks cascade (stellabee's Z-noisy
+  // raster rows at 2 eps fell apart at every other point this way).
+  std::vector<char> fixed(n, 0);
+  fixed[0] = fixed[n - 1] = 1;
   for (std::size_t f : forced) {
-    if (f < n) is_break[f] = 1;
+    if (f < n) fixed[f] = 1;
   }
+  std::vector<char> is_break = fixed;
   const double baseline = options.baseline_tolerances * tolerance_mm;
   const double wide_min = options.wide_angle_fraction * options.abs_angle_rad;
   for (std::size_t i = 1; i + 1 < n; ++i) {
@@ -51,12 +56,23 @@ std::vector<std::size_t> IdentifyCornerBreaks(const std::vector<Eigen::Vector3d>
       continue;
     }
     // The nearest vertices at least `baseline` away on either side (at
-    // least the neighbours), not beyond a break already found.
+    // least the neighbours), not beyond a run end or feed change.
     std::size_t a = i - 1;
-    while (a > 0 && !is_break[a] && (points[i] - points[a]).norm() < baseline) --a;
+    while (a > 0 && !fixed[a] && (points[i] - points[a]).norm() < baseline) --a;
     std::size_t b = i + 1;
-    while (b + 1 < n && !is_break[b] && (points[b] - points[i]).norm() < baseline) ++b;
-    if (Angle(points[i] - points[a], points[b] - points[i]) >= wide_min) is_break[i] = 1;
+    while (b + 1 < n && !fixed[b] && (points[b] - points[i]).norm() < baseline) ++b;
+    // Noise of the tolerance's size d at a chord's two ends turns it by up
+    // to asin(2 d / w), each side (any way at all once w <= 2 d): the corner
+    // must beat that too, which matters where a run end cuts a chord short.
+    const auto turn = [&](double w) {
+      const double r = 2.0 * tolerance_mm / w;
+      return w > 0.0 && r < 1.0 ? std::asin(r) : M_PI;
+    };
+    const double noise =
+        turn((points[i] - points[a]).norm()) + turn((points[b] - points[i]).norm());
+    if (Angle(points[i] - points[a], points[b] - points[i]) >= std::max(wide_min, noise)) {
+      is_break[i] = 1;
+    }
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (is_break[i]) breaks.push_back(i);

@@ -7,10 +7,15 @@
 // the path still turns by at least wide_angle_fraction of that when measured
 // over chords at least `baseline` long on either side (baseline =
 // baseline_tolerances x the tolerance, and at least the two neighbouring
-// segments): noise of size d rotates a chord of length w by about d / w, so
-// on the wide chords it cannot fake a corner, while a real corner keeps its
-// angle. A long line is no break by itself: it is one where its direction
-// changes. Run ends and feed changes are always breaks.
+// segments), and beyond what noise could do to those chords: noise of size
+// d (the tolerance) at a chord's ends turns a chord of length w by up to
+// asin(2 d / w), so the wide angle must also exceed that sum over both
+// sides. On full-length chords noise cannot fake a corner, while a real
+// corner keeps its angle; where a run end or feed change cuts a chord short
+// (the chords stop there, not at corners found before, which would cascade)
+// the bound rises and noise alone makes no corner. A long line is no break
+// by itself: it is one where its direction changes. Run ends and feed
+// changes are always breaks.
 
 #include <Eigen/Core>
 #include <cstddef>

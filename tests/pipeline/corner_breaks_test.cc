@@ -112,6 +112,24 @@ TEST(CornerBreaks, NoiseAloneMakesNoCornerOnASmoothPath) {
   }
 }
 
+// Short noisy rows, as a raster finish whose CAM system splits every row
+// with small arcs writes them: 16 points 1.5 tolerances apart in X, Z noise
+// of up to the tolerance, 22.5 tolerances a row, so the wide test's chords
+// of 10 tolerances are cut short near both ends. Noise there must not make
+// a corner, nor a corner found there cut the next vertex's chords short.
+TEST(CornerBreaks, NoiseNearRunEndsMakesNoCornerAndBreaksDoNotCascade) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-kToleranceMm, kToleranceMm);
+  int breaks = 0;
+  for (int row = 0; row < 200; ++row) {
+    std::vector<Eigen::Vector3d> p;
+    for (int i = 0; i < 16; ++i) p.emplace_back(1.5 * kToleranceMm * i, 0.0, u(rng));
+    const auto found = IdentifyCornerBreaks(p, {}, kToleranceMm, CornerBreakOptions());
+    breaks += static_cast<int>(found.size()) - 2;  // beyond the run ends
+  }
+  EXPECT_EQ(breaks, 0);
+}
+
 TEST(CornerBreaks, ForcedBreaksAndRunEndsAreKept) {
   const KnownPath path = NoisySine(0.0, 1);
   const std::vector<std::size_t> found =
