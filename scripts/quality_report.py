@@ -4,7 +4,9 @@ path better than its input). For each FILE it reads the CAM chordal tolerance
 eps back with `tpfit fit --estimate_tolerance`, fits at 0.01 mm and at
 max(0.01, 2 eps) with every method, in the sinumerik dialect (one block per
 control point: the blocks a controller must process), and reads fit.json:
-spline share of subsections, input G1 moves per output motion block, C2
+spline share of subsections (fitted pieces: cubics, and straight spans
+written as one move, whose share is given too), input G1 moves per output
+motion block, C2
 breaks, max curvature and cycle-time estimate of input and output (the same
 evaluation on both sides), control points and fit time.
 
@@ -82,6 +84,7 @@ def fit(binary, path, tol, method, work):
     c2 = lambda e: e.get("num_c2_discontinuities", 0)
     return {
         "spline_share": (subs - t["polyline_subsections"]) / subs,
+        "line_share": t.get("line_subsections", 0) / subs,
         "moves_per_block": d["input_g1_moves"] / max(1, blocks),
         "output_blocks": blocks,
         "control_points": t["control_points"],
@@ -115,7 +118,8 @@ def main():
                           "method": method})
                 rows.append(r)
                 print(name, label, method, r.get("error", ""), file=sys.stderr)
-    keys = ["file", "eps_mm", "tol_label", "tol_mm", "method", "spline_share", "moves_per_block",
+    keys = ["file", "eps_mm", "tol_label", "tol_mm", "method", "spline_share", "line_share",
+            "moves_per_block",
             "output_blocks", "control_points", "c2_in", "c2_out", "kmax_in", "kmax_out",
             "cycle_in", "cycle_out", "points_max_mm", "path_max_mm", "violations", "wall_s",
             "error"]
@@ -127,10 +131,19 @@ def main():
     g = lambda v, p=3: ("%.*g" % (p, v)) if isinstance(v, float) else str(v)
     with open(os.path.join(out_dir, "quality.md"), "w") as f:
         f.write("# tpfit fit quality, sinumerik dialect\n\n")
-        f.write("Made by `scripts/quality-report.sh`. eps: the CAM chordal tolerance read back "
-                "by `tpfit fit --estimate_tolerance`; 2eps rows use max(0.01, 2 eps). C2 breaks "
-                "count the C2 rule's flags plus knot jumps, the same detector on both sides.\n\n")
-        f.write("| file | tol (mm) | method | spline share | moves/block | C2 breaks in -> out "
+        try:
+            rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
+                                 text=True).stdout.strip()
+        except OSError:
+            rev = ""
+        f.write("Made on %s by `scripts/quality-report.sh`%s. " % (
+            time.strftime("%Y-%m-%d"), " at commit " + rev if rev else ""))
+        f.write("eps: the CAM chordal tolerance read back "
+                "by `tpfit fit --estimate_tolerance`; 2eps rows use max(0.01, 2 eps). Fitted "
+                "share: subsections (span method: spans and halves) not left as G1 fallbacks, "
+                "of which the straight spans written as one move are given as lines. C2 breaks: "
+                "the C2 rule on the stations, the same detector on both sides.\n\n")
+        f.write("| file | tol (mm) | method | fitted share (lines) | moves/block | C2 breaks in -> out "
                 "| max k in -> out (1/mm) | cycle in -> out (s) | CP | band max a / b (mm) | "
                 "fit wall (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
@@ -138,9 +151,10 @@ def main():
                 f.write("| %s | %s | %s | error: %s |\n" % (r["file"], g(r["tol_mm"]), r["method"],
                                                           r["error"]))
                 continue
-            f.write("| %s | %s | %s | %.0f %% | %.2f | %d -> %d | %s -> %s | %s -> %s | %d | "
+            f.write("| %s | %s | %s | %.0f %% (%.0f %%) | %.2f | %d -> %d | %s -> %s | %s -> %s | %d | "
                     "%s / %s | %.1f |\n" % (
                         r["file"], g(r["tol_mm"]), r["method"], 100 * r["spline_share"],
+                        100 * r["line_share"],
                         r["moves_per_block"], r["c2_in"], r["c2_out"], g(r["kmax_in"]),
                         g(r["kmax_out"]), g(r["cycle_in"], 5), g(r["cycle_out"], 5),
                         r["control_points"], g(r["points_max_mm"]), g(r["path_max_mm"]),
