@@ -29,6 +29,9 @@ DEFINE_int32(decimals, -1, "fit: coordinate decimals; -1: 4 for mm programs, 6 f
 DEFINE_bool(allow_violations, false,
             "fit: write the output even when points lie outside the tolerance (marked)");
 DEFINE_int32(min_run_moves, 3, "fit, compare: G1 runs with fewer moves pass through unchanged");
+DEFINE_bool(keep_longer_runs_as_input, true,
+            "fit, spline dialects: a run whose output would have more motion blocks than its G1 "
+            "moves passes through unchanged");
 DEFINE_bool(strict, false,
             "fit: refuse an input without a program end (M2, M30 or a closing %), which may "
             "be truncated; without it that is a note");
@@ -119,6 +122,7 @@ int RunFit(const std::vector<std::string>& args) {
   }
   WindowedFitOptions windowed;
   windowed.min_run_moves = FLAGS_min_run_moves;
+  windowed.keep_input_when_output_longer = FLAGS_keep_longer_runs_as_input;
   if (std::string why; !windowed.IsValid(&why)) return UsageError(kVerb, "--" + why);
   SplineDialect dialect;
   if (Status s = ParseSplineDialect(FLAGS_dialect, &dialect); !s.ok()) {

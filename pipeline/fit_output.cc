@@ -1,6 +1,7 @@
 #include "pipeline/fit_output.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "io/dialects/g1_dialect.h"
@@ -121,6 +122,29 @@ Status BuildRunOutput(const Program& program, std::size_t run_index, const RunFi
   }
   out->check = CheckTolerance(out->output_geometry, run.points_mm, options.tolerance_mm);
   return Status::Ok();
+}
+
+std::size_t CountMotionLines(const std::vector<std::string>& lines) {
+  std::size_t n = 0;
+  for (const std::string& line : lines) {
+    int depth = 0;  // inside ( ... )
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      const char c = line[i];
+      if (c == ';') break;
+      if (c == '(') ++depth;
+      if (c == ')' && depth > 0) --depth;
+      if (depth > 0) continue;
+      const char u = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      const char next = line[i + 1];
+      if ((u == 'X' || u == 'Y' || u == 'Z') &&
+          (std::isdigit(static_cast<unsigned char>(next)) || next == '-' || next == '+' ||
+           next == '.')) {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
 }
 
 bool ShouldReplaceRun(const RunFitResult& fit, const G1Run& run, int min_run_moves) {

@@ -39,6 +39,10 @@ double ControlPointPrintingErrorMm(const GcodeFormat& format);
 // Otherwise it passes through unchanged.
 bool ShouldReplaceRun(const RunFitResult& fit, const G1Run& run, int min_run_moves);
 
+// Lines of written G-code that command motion: an axis word X, Y or Z
+// outside comments (a BSPLINE control point, a G1 move, a NURBS block).
+std::size_t CountMotionLines(const std::vector<std::string>& lines);
+
 // Writes the pieces of run `run_index`; polyline pieces (degree 1) always go
 // out as G1 moves (exactly their points), cubic pieces in the dialect.
 [[nodiscard]] Status BuildRunOutput(const Program& program, std::size_t run_index,

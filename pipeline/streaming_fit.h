@@ -38,6 +38,12 @@ struct WindowedFitOptions {
   // WindowedFitResult::run_fits, for reports and the evaluation; memory
   // then grows with the file again.
   bool keep_run_fits = false;
+  // In a spline dialect, a run whose written output would have more motion
+  // blocks than the run has G1 moves passes through unchanged: a controller
+  // gains nothing from more blocks for the same stretch (below the file's
+  // own CAM tolerance most pieces stay G1 and the splines cost one block per
+  // control point). The fit's totals still count that run's pieces.
+  bool keep_input_when_output_longer = true;
   bool IsValid(std::string* why) const;
 };
 

@@ -44,5 +44,21 @@ TEST(ShouldReplaceRun, NeedsASplinePieceOfAnyDegreeAndEnoughMoves) {
   EXPECT_FALSE(ShouldReplaceRun(RunFitResult(), run, 0));
 }
 
+TEST(CountMotionLines, CountsAxisWordsOutsideComments) {
+  const std::vector<std::string> lines = {
+      "G1 X1.5 Y2 F100", "BSPLINE SD=3 X0.75 Y0.001 Z0. PL=2.2", "X-1 Y2 Z0. PL=0.",
+      "G1", "(X1 is a comment)", "; Z5 too", "G05.1 Q1", "N10 G06.2 P3 K0. Z.5", "M2"};
+  EXPECT_EQ(CountMotionLines(lines), 4u);
+}
+
+// A straight span written as one move is a fit too: the run is replaced.
+TEST(ShouldReplaceRun, AStraightSpanIsAFit) {
+  const G1Run run = StraightRun(5);
+  RunFitResult line;
+  line.pieces.push_back(PieceOfDegree(1));
+  line.pieces.back().kind = FittedPiece::Kind::kLine;
+  EXPECT_TRUE(ShouldReplaceRun(line, run, 3));
+}
+
 }  // namespace
 }  // namespace tpfit

@@ -132,6 +132,34 @@ TEST(StreamingFit, ProgressReachesEveryPointOncePerWindow) {
   EXPECT_EQ(done.back(), points);
 }
 
+// In a spline dialect a run is replaced only when its output has no more
+// motion blocks than it has G1 moves (the torus at 0.01 mm, a tenth of its
+// CAM tolerance, has runs where the splines cost more blocks than that).
+TEST(StreamingFit, SplineDialectRunsLongerThanTheirInputPassThrough) {
+  const Program program = Torus();
+  FitPipelineOptions options;
+  options.tolerance_mm = kToleranceMm;
+  SplineDialectOptions dialect;
+  ASSERT_TRUE(MakeDialectOptions(program, options, SplineDialect::kSinumerik, kDecimals, &dialect).ok());
+  auto longest_excess = [&](bool keep_input) {
+    WindowedFitOptions windowed;
+    windowed.keep_input_when_output_longer = keep_input;
+    WindowedFitResult result;
+    EXPECT_TRUE(FitProgramInWindows(program, options, dialect, windowed, &result).ok());
+    long worst = -1000000;
+    std::size_t replaced = 0;
+    for (const auto& [r, lines] : result.replacements) {
+      ++replaced;
+      worst = std::max(worst, static_cast<long>(CountMotionLines(lines)) -
+                                  static_cast<long>(program.toolpath.runs[r].num_moves()));
+    }
+    EXPECT_GT(replaced, 0u);
+    return worst;
+  };
+  EXPECT_GT(longest_excess(false), 0);  // the premise: some run would grow
+  EXPECT_LE(longest_excess(true), 0);
+}
+
 TEST(StreamingFit, RejectsNegativeMinRunMoves) {
   WindowedFitOptions o;
   o.min_run_moves = -1;
