@@ -118,6 +118,7 @@ BandFitOutcome FitInsideBand(const CurveFitter& fitter, const std::vector<Eigen:
     request.end_tangent = end_tangent;
     request.max_control_points = std::max(4, n - 1 + static_cast<int>(sampling.NumAdded()) / 2);
     const FitResult fit = fitter.Fit(request);
+    out.request = request;
     std::string why;
     if (!fit.usable || fit.curve.degree < 2 || !fit.curve.IsValid(&why)) {
       out.fit_failed = true;
@@ -139,6 +140,82 @@ BandFitOutcome FitInsideBand(const CurveFitter& fitter, const std::vector<Eigen:
     }
     ++out.refinements;
   }
+}
+
+namespace {
+
+// Interior knot positions of a cubic (indices into knots, simple knots only)
+// ordered by how little removing them would change the curve.
+std::vector<std::size_t> RemovalOrder(const BSplineCurve& c) {
+  struct Candidate {
+    std::size_t index;
+    double score;
+  };
+  std::vector<Candidate> candidates;
+  const std::vector<double>& k = c.knots;
+  const std::size_t first = static_cast<std::size_t>(c.degree) + 1;
+  const std::size_t last = k.size() - static_cast<std::size_t>(c.degree) - 1;  // exclusive
+  Eigen::Vector3d left[4], right[4];
+  for (std::size_t j = first; j < last; ++j) {
+    if (!(k[j] > k[j - 1]) || !(k[j + 1] > k[j])) continue;  // keep multiple knots
+    c.EvaluateDerivatives(0.5 * (k[j - 1] + k[j]), 3, left);
+    c.EvaluateDerivatives(0.5 * (k[j] + k[j + 1]), 3, right);
+    const double h = 0.5 * (k[j + 1] - k[j - 1]);
+    candidates.push_back({j, (right[3] - left[3]).norm() * h * h * h});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  std::vector<std::size_t> order;
+  for (const Candidate& c : candidates) order.push_back(c.index);
+  return order;
+}
+
+}  // namespace
+
+KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitRequest& request,
+                                         const BSplineCurve& accepted,
+                                         const PolylineDistanceField& field, double tolerance_mm,
+                                         int max_trials,
+                                         const std::function<bool(const BSplineCurve&)>& acceptable) {
+  KnotRemovalOutcome out;
+  out.curve = accepted;
+  if (!fitter.FitsOnGivenKnots() || accepted.degree != 3 || max_trials <= 0) return out;
+  std::size_t batch = RemovalOrder(accepted).size() / 2;
+  while (batch >= 1 && out.trials < max_trials) {
+    const std::vector<std::size_t> order = RemovalOrder(out.curve);
+    std::vector<char> drop(out.curve.knots.size(), 0);
+    std::size_t picked = 0;
+    for (std::size_t j : order) {
+      if (picked == batch) break;
+      if (drop[j - 1] || drop[j + 1]) continue;  // no two neighbours at once
+      drop[j] = 1;
+      ++picked;
+    }
+    if (picked == 0) break;
+    FitRequest trial = request;
+    // Start from the points' feet on the current curve while they stay in
+    // order (a loop can fold them; chord length then).
+    const CurveDistanceQuery query(out.curve);
+    for (const Eigen::Vector3d& p : request.points) trial.parameters.push_back(query.Project(p).parameter);
+    if (!std::is_sorted(trial.parameters.begin(), trial.parameters.end())) trial.parameters.clear();
+    for (std::size_t j = 0; j < out.curve.knots.size(); ++j) {
+      if (!drop[j]) trial.knots.push_back(out.curve.knots[j]);
+    }
+    ++out.trials;
+    const FitResult fit = fitter.Fit(trial);
+    std::string why;
+    const bool inside = fit.usable && fit.curve.degree == 3 && fit.curve.IsValid(&why) &&
+                        MeasureBand(fit.curve, field, tolerance_mm).Within(tolerance_mm) &&
+                        acceptable(fit.curve);
+    if (inside) {
+      out.curve = fit.curve;
+      out.removed += static_cast<int>(picked);
+      batch = std::min(batch, RemovalOrder(out.curve).size() / 2);
+    } else {
+      batch /= 2;
+    }
+  }
+  return out;
 }
 
 }  // namespace tpfit

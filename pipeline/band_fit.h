@@ -11,6 +11,7 @@
 // every span keeps data, so the Schoenberg-Whitney condition holds).
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -84,11 +85,32 @@ struct BandFitOutcome {
   bool path_off = false;      // rejected by direction (b)
   std::string fitter_message;  // when fit_failed
   int refinements = 0;
+  FitRequest request;  // the last one made (its points include the samples)
 };
 BandFitOutcome FitInsideBand(const CurveFitter& fitter, const std::vector<Eigen::Vector3d>& points,
                              const PolylineDistanceField& field, double tolerance_mm,
                              const BandOptions& options,
                              const std::optional<Eigen::Vector3d>& start_tangent,
                              const std::optional<Eigen::Vector3d>& end_tangent);
+
+// Knot removal where the band allows: the adaptive fit inserts knots until
+// every point is within the tolerance, one per offending span a round, and
+// so ends with more than the band needs. Batches of the interior knots whose
+// removal changes the curve least (smallest jump of the third derivative
+// times the local knot spacing cubed, no two neighbours in one batch) are
+// removed and the piece re-fitted on the remaining knots; a batch is kept
+// when the re-fit is inside the band both ways and `acceptable`, and halved
+// otherwise, for at most `max_trials` re-fits. `fitter` must fit on given
+// knots (CurveFitter::FitsOnGivenKnots); `request` is the accepted fit's.
+struct KnotRemovalOutcome {
+  BSplineCurve curve;  // the accepted curve, with the knots that could go removed
+  int removed = 0;     // interior knots removed
+  int trials = 0;      // re-fits made
+};
+KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitRequest& request,
+                                         const BSplineCurve& accepted,
+                                         const PolylineDistanceField& field, double tolerance_mm,
+                                         int max_trials,
+                                         const std::function<bool(const BSplineCurve&)>& acceptable);
 
 }  // namespace tpfit

@@ -81,6 +81,10 @@ struct SpanMethodOptions {
   // between its ends is written as that one straight move: a cubic would
   // cost its control points in blocks for the same straight path.
   bool straight_lines = true;
+  // Re-fits spent per accepted span fit on removing knots the band does not
+  // need (pipeline/band_fit.h RemoveKnotsInsideBand; count, 0 = off; only
+  // fitters that fit on given knots, i.e. ceres).
+  int knot_removal_trials = 8;
   // The C2 fitter of whole spans: similarity-invariant energy scaling
   // (solvers/energy_weight_scaling.h) and a cap sized for long spans.
   CeresCurveFitterOptions c2_fit = DefaultSpanC2FitOptions();

@@ -27,7 +27,7 @@ void WriteStats(const RunFitStats& s, JsonWriter* w) {
   w->Field("input_points", s.input_points).Field("reduced_points", s.reduced_points);
   w->Field("hbps", s.hbps).Field("subsections", s.subsections);
   w->Field("cubic_subsections", s.cubic_subsections).Field("direct_fallbacks", s.direct_fallbacks);
-  w->Field("line_subsections", s.line_subsections);
+  w->Field("line_subsections", s.line_subsections).Field("knots_removed", s.knots_removed);
   w->Field("polyline_subsections", s.polyline_subsections);
   w->Field("smoothing_scaled", s.smoothing_scaled);
   w->Field("smoothed_rejected_fit", s.smoothed_rejected_fit);

@@ -23,6 +23,7 @@ void AccumulateStats(const RunFitStats& s, RunFitStats* total) {
   total->hbps += s.hbps;
   total->subsections += s.subsections;
   total->cubic_subsections += s.cubic_subsections;
+  total->knots_removed += s.knots_removed;
   total->line_subsections += s.line_subsections;
   total->direct_fallbacks += s.direct_fallbacks;
   total->polyline_subsections += s.polyline_subsections;

@@ -113,7 +113,13 @@ struct RangeFitter {
     const double ceiling =
         options.span.max_curvature_ratio * PolylineCurvature(points) + band_curvature;
     const double k = SampledMaxCurvature(fit.curve);
-    if (k <= ceiling) return fit.curve;
+    if (k <= ceiling) {
+      const KnotRemovalOutcome fewer = RemoveKnotsInsideBand(
+          fitter, fit.request, fit.curve, field, tolerance, options.span.knot_removal_trials,
+          [&](const BSplineCurve& c) { return SampledMaxCurvature(c) <= ceiling; });
+      out->stats.knots_removed += fewer.removed;
+      return fewer.curve;
+    }
     *why = "max curvature " + std::to_string(k) + " 1/mm above the points' " +
            std::to_string(ceiling);
     ++out->stats.span_rejected_curvature;

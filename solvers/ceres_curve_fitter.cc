@@ -147,6 +147,18 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
                                           options_.weight_scaling, input.points.size());
   }
   if (options_.stop_rounds_at_tolerance) fit_options.target_residual_mm = request.tolerance_mm;
+  if (!request.knots.empty()) {
+    // The caller's knot vector, once (knot removal tries these).
+    input.knots = request.knots;
+    if (request.parameters.size() == input.points.size()) input.parameters = request.parameters;
+    const ControlPointFitOutput fit = FitControlPoints(fit_options, input);
+    result.iterations = 1;
+    result.curve = fit.curve;
+    result.reported_max_error_mm = fit.max_residual_mm;
+    result.usable = fit.usable;
+    result.message = fit.message;
+    return finish(result);
+  }
   for (int round = 1;; ++round) {
     ControlPointFitOutput fit = FitControlPoints(fit_options, input);
     result.iterations = round;

@@ -64,6 +64,7 @@ class CeresCurveFitter : public CurveFitter {
   explicit CeresCurveFitter(const CeresCurveFitterOptions& options) : options_(options) {}
   std::string Name() const override { return "ceres"; }
   FitResult Fit(const FitRequest& request) const override;
+  bool FitsOnGivenKnots() const override { return true; }
 
  private:
   const CeresCurveFitterOptions options_;

@@ -28,6 +28,13 @@ struct FitRequest {
   // Most control points the caller accepts (0: the fitter's own cap). A
   // fitter that needs more reports the fit as not usable.
   int max_control_points = 0;
+  // When not empty: fit on exactly this clamped cubic knot vector on [0, 1],
+  // one knot vector and no refinement (only fitters whose
+  // FitsOnGivenKnots() is true; others report the fit as not usable).
+  std::vector<double> knots;
+  // With knots: the first u_i of the points (ascending, in [0, 1]; e.g. the
+  // points projected on a previous fit); empty: chord length.
+  std::vector<double> parameters;
 };
 
 struct FitResult {
@@ -47,6 +54,8 @@ class CurveFitter {
   virtual std::string Name() const = 0;
   // Never throws: failures come back as usable = false with a message.
   virtual FitResult Fit(const FitRequest& request) const = 0;
+  // Whether Fit honours FitRequest::knots.
+  virtual bool FitsOnGivenKnots() const { return false; }
 };
 
 }  // namespace tpfit

@@ -27,6 +27,10 @@ bool RequestIsUsable(const FitRequest& request, std::string* why) {
     *why = "tolerance_mm must be > 0";
     return false;
   }
+  if (!request.knots.empty()) {
+    *why = "the OCC fitters choose their own knots (FitRequest::knots unsupported)";
+    return false;
+  }
   for (const Eigen::Vector3d& p : request.points) {
     if (!p.allFinite()) {
       *why = "non-finite data point";

@@ -83,6 +83,20 @@ TEST(OccFitters, EachReportsTooFewPointsAsAFailedFit) {
   }
 }
 
+// The OCC fitters choose their own knots: a request for given knots is
+// refused, not silently fitted on others (knot removal relies on it).
+TEST(OccFitters, EachRefusesGivenKnots) {
+  FitRequest request = RequestFor(occ_test::SampleCurve(occ_test::ReferenceCubic(), kCubicPoints));
+  request.knots = ClampedUniformKnots(8, 3);
+  for (const std::string& name : OccFitterNames()) {
+    const std::unique_ptr<CurveFitter> fitter = MakeOccFitter(name);
+    EXPECT_FALSE(fitter->FitsOnGivenKnots()) << name;
+    const FitResult result = fitter->Fit(request);
+    EXPECT_FALSE(result.usable) << name;
+    EXPECT_NE(result.message.find("knots"), std::string::npos) << result.message;
+  }
+}
+
 TEST(OccFitters, EachSurvivesAllIdenticalPoints) {
   // Degenerate input: OCC may throw, refuse, or return a point-like curve;
   // whatever it does must come back through FitResult, never as a crash.

@@ -114,8 +114,11 @@ TEST(ReadingAndOutputPaths, LinuxCncCertificateIsNoSmallerThanThePrintedPathsDev
     text += line;
   }
   testing::WriteWholeFile(in, text + "M2\n");
+  // The printed chords outnumber the input's moves, so by default the run
+  // would pass through unchanged; here the chords are what is under test.
   const ChildResult r = RunTpfit({"fit", in.string(), "--tolerance", "0.01", "--dialect",
-                                  "linuxcnc", "-o", (dir / "out.nc").string()},
+                                  "linuxcnc", "--keep_longer_runs_as_input=false", "-o",
+                                  (dir / "out.nc").string()},
                                  kTimeoutSeconds);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string out_text = testing::ReadWholeFile(dir / "out.nc");
