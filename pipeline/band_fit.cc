@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geometry/curve_distance_query.h"
 #include "geometry/polyline.h"
@@ -180,9 +181,21 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
   KnotRemovalOutcome out;
   out.curve = accepted;
   if (!fitter.FitsOnGivenKnots() || accepted.degree != 3 || max_trials <= 0) return out;
-  std::size_t batch = RemovalOrder(accepted).size() / 2;
-  while (batch >= 1 && out.trials < max_trials) {
+  // The points' feet on the current curve start each re-fit while they stay
+  // in order (a loop can fold them; chord length then).
+  auto feet = [&request](const BSplineCurve& c) {
+    const CurveDistanceQuery query(c);
+    std::vector<double> u;
+    for (const Eigen::Vector3d& p : request.points) u.push_back(query.Project(p).parameter);
+    if (!std::is_sorted(u.begin(), u.end())) u.clear();
+    return u;
+  };
+  std::vector<double> parameters = feet(out.curve);
+  std::size_t batch = std::numeric_limits<std::size_t>::max();
+  while (out.trials < max_trials) {
     const std::vector<std::size_t> order = RemovalOrder(out.curve);
+    batch = std::min(batch, order.size() / 2);
+    if (batch == 0) break;
     std::vector<char> drop(out.curve.knots.size(), 0);
     std::size_t picked = 0;
     for (std::size_t j : order) {
@@ -191,13 +204,8 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
       drop[j] = 1;
       ++picked;
     }
-    if (picked == 0) break;
     FitRequest trial = request;
-    // Start from the points' feet on the current curve while they stay in
-    // order (a loop can fold them; chord length then).
-    const CurveDistanceQuery query(out.curve);
-    for (const Eigen::Vector3d& p : request.points) trial.parameters.push_back(query.Project(p).parameter);
-    if (!std::is_sorted(trial.parameters.begin(), trial.parameters.end())) trial.parameters.clear();
+    trial.parameters = parameters;
     for (std::size_t j = 0; j < out.curve.knots.size(); ++j) {
       if (!drop[j]) trial.knots.push_back(out.curve.knots[j]);
     }
@@ -210,7 +218,7 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
     if (inside) {
       out.curve = fit.curve;
       out.removed += static_cast<int>(picked);
-      batch = std::min(batch, RemovalOrder(out.curve).size() / 2);
+      parameters = feet(out.curve);
     } else {
       batch /= 2;
     }

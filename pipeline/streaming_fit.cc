@@ -42,14 +42,16 @@ Status FitWindow(const Program& program, std::size_t first, std::size_t last,
   ParallelFor(count, options.threads, [&](std::size_t w) {
     if (!replace[w]) return;
     statuses[w] = BuildRunOutput(program, first + w, fit.runs[w], options, dialect, &outputs[w]);
-    const std::size_t moves = program.toolpath.runs[first + w].num_moves();
     if (statuses[w].ok() && windowed.keep_input_when_output_longer &&
-        dialect.dialect != SplineDialect::kG1 && CountMotionLines(outputs[w].lines) > moves) {
-      replace[w] = 0;
-      fit.runs[w].notes.push_back("passed through: " +
-                                  std::to_string(CountMotionLines(outputs[w].lines)) +
-                                  " output blocks for " + std::to_string(moves) + " G1 moves");
-      outputs[w] = RunOutput();
+        dialect.dialect != SplineDialect::kG1) {
+      const std::size_t moves = program.toolpath.runs[first + w].num_moves();
+      const std::size_t blocks = CountMotionLines(outputs[w].lines);
+      if (blocks > moves) {
+        replace[w] = 0;
+        fit.runs[w].notes.push_back("passed through: " + std::to_string(blocks) +
+                                    " output blocks for " + std::to_string(moves) + " G1 moves");
+        outputs[w] = RunOutput();
+      }
     }
     // Release the pieces as soon as they are written, unless kept.
     if (!windowed.keep_run_fits) std::vector<FittedPiece>().swap(fit.runs[w].pieces);

@@ -26,6 +26,20 @@ Program Torus() {
   return program;
 }
 
+FitPipelineOptions OptionsAtTolerance() {
+  FitPipelineOptions options;
+  options.tolerance_mm = kToleranceMm;
+  return options;
+}
+
+SplineDialectOptions DialectFor(const Program& program, const FitPipelineOptions& options,
+                                SplineDialect d) {
+  SplineDialectOptions dialect;
+  const Status s = MakeDialectOptions(program, options, d, kDecimals, &dialect);
+  EXPECT_TRUE(s.ok()) << s.message();
+  return dialect;
+}
+
 WindowedFitResult Fit(const Program& program, std::size_t window_points, int threads,
                       bool keep_run_fits = false) {
   FitPipelineOptions options;
@@ -109,10 +123,8 @@ TEST(StreamingFit, KeptRunFitsAreTheWrittenOnes) {
 
 TEST(StreamingFit, ProgressReachesEveryPointOncePerWindow) {
   const Program program = Torus();
-  FitPipelineOptions options;
-  options.tolerance_mm = kToleranceMm;
-  SplineDialectOptions dialect;
-  ASSERT_TRUE(MakeDialectOptions(program, options, SplineDialect::kG1, kDecimals, &dialect).ok());
+  const FitPipelineOptions options = OptionsAtTolerance();
+  const SplineDialectOptions dialect = DialectFor(program, options, SplineDialect::kG1);
   WindowedFitOptions windowed;
   windowed.window_points = 500;
   std::vector<std::size_t> done;
@@ -137,10 +149,8 @@ TEST(StreamingFit, ProgressReachesEveryPointOncePerWindow) {
 // CAM tolerance, has runs where the splines cost more blocks than that).
 TEST(StreamingFit, SplineDialectRunsLongerThanTheirInputPassThrough) {
   const Program program = Torus();
-  FitPipelineOptions options;
-  options.tolerance_mm = kToleranceMm;
-  SplineDialectOptions dialect;
-  ASSERT_TRUE(MakeDialectOptions(program, options, SplineDialect::kSinumerik, kDecimals, &dialect).ok());
+  const FitPipelineOptions options = OptionsAtTolerance();
+  const SplineDialectOptions dialect = DialectFor(program, options, SplineDialect::kSinumerik);
   auto longest_excess = [&](bool keep_input) {
     WindowedFitOptions windowed;
     windowed.keep_input_when_output_longer = keep_input;

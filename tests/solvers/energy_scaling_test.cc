@@ -62,16 +62,21 @@ double MaxControlPointGap(const BSplineCurve& a, const BSplineCurve& b, double s
   return worst;
 }
 
-TEST(EnergyWeightScaling, SimilarityScalingGivesTheSameFitScaled) {
-  const CeresCurveFitterOptions o = Options(EnergyWeightScaling::kSimilarity, 1.0);
+// Points and tolerance scaled by lambda give the same fit scaled by lambda,
+// and the weight matters: without it the fit differs.
+void ExpectTheSameFitScaled(EnergyWeightScaling scaling, double bend) {
+  const CeresCurveFitterOptions o = Options(scaling, bend);
   const BSplineCurve base = FitAt(1.0, o);
   for (double lambda : {0.1, 10.0}) {
     const BSplineCurve scaled = FitAt(lambda, o);
     EXPECT_LT(MaxControlPointGap(base, scaled, lambda), 1e-6) << "lambda " << lambda;
   }
-  // The weight matters: without it the fit differs.
-  const BSplineCurve unfaired = FitAt(1.0, Options(EnergyWeightScaling::kSimilarity, 0.0));
+  const BSplineCurve unfaired = FitAt(1.0, Options(scaling, 0.0));
   EXPECT_GT(MaxControlPointGap(base, unfaired, 1.0), 1e-3);
+}
+
+TEST(EnergyWeightScaling, SimilarityScalingGivesTheSameFitScaled) {
+  ExpectTheSameFitScaled(EnergyWeightScaling::kSimilarity, 1.0);
 }
 
 TEST(EnergyWeightScaling, LengthPowersAreNotScaleInvariant) {
@@ -82,14 +87,7 @@ TEST(EnergyWeightScaling, LengthPowersAreNotScaleInvariant) {
 }
 
 TEST(EnergyWeightScaling, PerPointScalingGivesTheSameFitScaled) {
-  const CeresCurveFitterOptions o = Options(EnergyWeightScaling::kPerPoint, 1e3);
-  const BSplineCurve base = FitAt(1.0, o);
-  for (double lambda : {0.1, 10.0}) {
-    const BSplineCurve scaled = FitAt(lambda, o);
-    EXPECT_LT(MaxControlPointGap(base, scaled, lambda), 1e-6) << "lambda " << lambda;
-  }
-  const BSplineCurve unfaired = FitAt(1.0, Options(EnergyWeightScaling::kPerPoint, 0.0));
-  EXPECT_GT(MaxControlPointGap(base, unfaired, 1.0), 1e-3);
+  ExpectTheSameFitScaled(EnergyWeightScaling::kPerPoint, 1e3);
 }
 
 // `periods` periods of a sine (amplitude 1 mm, period 4 mm), 40 points and 10
