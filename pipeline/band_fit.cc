@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "geometry/curve_distance_query.h"
 #include "geometry/polyline.h"
+#include "solvers/knot_vector.h"
 
 namespace tpfit {
 
@@ -130,6 +132,7 @@ BandFitOutcome FitInsideBand(const CurveFitter& fitter, const std::vector<Eigen:
     if (out.band.Within(tolerance_mm)) {
       out.accepted = true;
       out.curve = fit.curve;
+      out.parameters = fit.parameters;
       return out;
     }
     // More samples on the chords cannot bring the points closer.
@@ -171,26 +174,124 @@ std::vector<std::size_t> RemovalOrder(const BSplineCurve& c) {
   return order;
 }
 
+// The points' feet on `c`, to start a re-fit from, while they stay in order
+// (a loop can fold them; empty, i.e. chord length, then).
+std::vector<double> OrderedFeet(const std::vector<Eigen::Vector3d>& points,
+                                const BSplineCurve& c) {
+  const CurveDistanceQuery query(c);
+  std::vector<double> u;
+  for (const Eigen::Vector3d& p : points) u.push_back(query.Project(p).parameter);
+  if (!std::is_sorted(u.begin(), u.end())) u.clear();
+  return u;
+}
+
+// The u_i to start a re-fit of `request` from: the accepted fit's own when
+// it has them for every point, else the feet on `c`.
+std::vector<double> StartParameters(const FitRequest& request, const BSplineCurve& c,
+                                    const std::vector<double>& parameters) {
+  return parameters.size() == request.points.size() ? parameters
+                                                    : OrderedFeet(request.points, c);
+}
+
+// `request` re-fitted on `knots`: the fit when it is inside the band both
+// ways and acceptable.
+std::optional<FitResult> FitOnKnotsInsideBand(
+    const CurveFitter& fitter, const FitRequest& request, std::vector<double> knots,
+    const std::vector<double>& parameters, const PolylineDistanceField& field,
+    double tolerance_mm, const std::function<bool(const BSplineCurve&)>& acceptable) {
+  FitRequest trial = request;
+  trial.knots = std::move(knots);
+  trial.parameters = parameters;
+  FitResult fit = fitter.Fit(trial);
+  std::string why;
+  if (fit.usable && fit.curve.degree == 3 && fit.curve.IsValid(&why) &&
+      MeasureBand(fit.curve, field, tolerance_mm).Within(tolerance_mm) && acceptable(fit.curve)) {
+    return fit;
+  }
+  return std::nullopt;
+}
+
+// |C''''|^(1/4) per breakpoint interval of a cubic, from the jumps of its
+// (piecewise constant) third derivative, each over the mean length of the
+// two intervals it joins. The jumps of a fit on many knots alternate from
+// knot to knot, so an interval takes the mean of the four nearest (on the
+// test bump: 22 control points against 58 with only its own two). Floored
+// at a tenth of the mean so that a straight stretch still gets knots in
+// proportion to its length.
+std::vector<double> KnotDensity(const BSplineCurve& c, const std::vector<double>& b) {
+  const int n = static_cast<int>(b.size()) - 1;
+  std::vector<Eigen::Vector3d> third(n);
+  Eigen::Vector3d d[4];
+  for (int s = 0; s < n; ++s) {
+    c.EvaluateDerivatives(0.5 * (b[s] + b[s + 1]), 3, d);
+    third[s] = d[3];
+  }
+  std::vector<double> jump(n + 1, 0.0);  // at breakpoint i (interior only)
+  for (int i = 1; i < n; ++i) {
+    jump[i] = (third[i] - third[i - 1]).norm() / (0.5 * (b[i + 1] - b[i - 1]));
+  }
+  constexpr int kHalfWindow = 2;  // jumps at breakpoints s-1 .. s+2 for interval s
+  std::vector<double> density(n, 0.0);
+  double mean = 0.0;
+  for (int s = 0; s < n; ++s) {
+    double sum = 0.0;
+    int count = 0;
+    for (int i = std::max(1, s - kHalfWindow + 1); i <= std::min(n - 1, s + kHalfWindow); ++i) {
+      sum += jump[i];
+      ++count;
+    }
+    density[s] = count > 0 ? std::pow(sum / count, 0.25) : 0.0;
+    mean += density[s] * (b[s + 1] - b[s]);
+  }
+  const double floor = mean > 0.0 ? 0.1 * mean : 1.0;
+  for (double& g : density) g = std::max(g, floor);
+  return density;
+}
+
 }  // namespace
+
+KnotRemovalOutcome RedistributeKnotsInsideBand(
+    const CurveFitter& fitter, const FitRequest& request, const BSplineCurve& accepted,
+    const std::vector<double>& parameters, const PolylineDistanceField& field,
+    double tolerance_mm, int max_trials,
+    const std::function<bool(const BSplineCurve&)>& acceptable) {
+  KnotRemovalOutcome out;
+  out.curve = accepted;
+  out.parameters = parameters;
+  if (!fitter.FitsOnGivenKnots() || accepted.degree != 3 || max_trials <= 0) return out;
+  const std::vector<double> breakpoints = accepted.Breakpoints();
+  const std::vector<double> density = KnotDensity(accepted, breakpoints);
+  const std::vector<double> start = StartParameters(request, accepted, parameters);
+  int lo = 4, hi = accepted.NumControlPoints() - 1;
+  while (lo <= hi && out.trials < max_trials) {
+    const int m = lo + (hi - lo) / 2;
+    ++out.trials;
+    std::optional<FitResult> fit =
+        FitOnKnotsInsideBand(fitter, request, EquidistributedCubicKnots(breakpoints, density, m),
+                             start, field, tolerance_mm, acceptable);
+    if (fit && fit->curve.NumControlPoints() < out.curve.NumControlPoints()) {
+      out.curve = std::move(fit->curve);
+      out.parameters = std::move(fit->parameters);
+      hi = out.curve.NumControlPoints() - 1;
+    } else {
+      lo = m + 1;
+    }
+  }
+  out.removed = accepted.NumControlPoints() - out.curve.NumControlPoints();
+  return out;
+}
 
 KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitRequest& request,
                                          const BSplineCurve& accepted,
+                                         const std::vector<double>& accepted_parameters,
                                          const PolylineDistanceField& field, double tolerance_mm,
                                          int max_trials,
                                          const std::function<bool(const BSplineCurve&)>& acceptable) {
   KnotRemovalOutcome out;
   out.curve = accepted;
+  out.parameters = accepted_parameters;
   if (!fitter.FitsOnGivenKnots() || accepted.degree != 3 || max_trials <= 0) return out;
-  // The points' feet on the current curve start each re-fit while they stay
-  // in order (a loop can fold them; chord length then).
-  auto feet = [&request](const BSplineCurve& c) {
-    const CurveDistanceQuery query(c);
-    std::vector<double> u;
-    for (const Eigen::Vector3d& p : request.points) u.push_back(query.Project(p).parameter);
-    if (!std::is_sorted(u.begin(), u.end())) u.clear();
-    return u;
-  };
-  std::vector<double> parameters = feet(out.curve);
+  std::vector<double> parameters = StartParameters(request, accepted, accepted_parameters);
   std::size_t batch = std::numeric_limits<std::size_t>::max();
   while (out.trials < max_trials) {
     const std::vector<std::size_t> order = RemovalOrder(out.curve);
@@ -204,21 +305,18 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
       drop[j] = 1;
       ++picked;
     }
-    FitRequest trial = request;
-    trial.parameters = parameters;
+    std::vector<double> knots;
     for (std::size_t j = 0; j < out.curve.knots.size(); ++j) {
-      if (!drop[j]) trial.knots.push_back(out.curve.knots[j]);
+      if (!drop[j]) knots.push_back(out.curve.knots[j]);
     }
     ++out.trials;
-    const FitResult fit = fitter.Fit(trial);
-    std::string why;
-    const bool inside = fit.usable && fit.curve.degree == 3 && fit.curve.IsValid(&why) &&
-                        MeasureBand(fit.curve, field, tolerance_mm).Within(tolerance_mm) &&
-                        acceptable(fit.curve);
-    if (inside) {
-      out.curve = fit.curve;
+    std::optional<FitResult> fit =
+        FitOnKnotsInsideBand(fitter, request, knots, parameters, field, tolerance_mm, acceptable);
+    if (fit) {
+      out.curve = std::move(fit->curve);
+      out.parameters = std::move(fit->parameters);
       out.removed += static_cast<int>(picked);
-      parameters = feet(out.curve);
+      parameters = StartParameters(request, out.curve, out.parameters);
     } else {
       batch /= 2;
     }

@@ -79,6 +79,7 @@ class SegmentSampling {
 struct BandFitOutcome {
   bool accepted = false;
   BSplineCurve curve;   // when accepted
+  std::vector<double> parameters;  // the fitter's final u_i of request.points, if it has them
   BandDeviation band;   // of the last curve measured
   bool fit_failed = false;    // the fitter gave no usable spline
   bool points_off = false;    // rejected by direction (a)
@@ -101,16 +102,35 @@ BandFitOutcome FitInsideBand(const CurveFitter& fitter, const std::vector<Eigen:
 // removed and the piece re-fitted on the remaining knots; a batch is kept
 // when the re-fit is inside the band both ways and `acceptable`, and halved
 // otherwise, for at most `max_trials` re-fits. `fitter` must fit on given
-// knots (CurveFitter::FitsOnGivenKnots); `request` is the accepted fit's.
+// knots (CurveFitter::FitsOnGivenKnots); `request` is the accepted fit's and
+// `parameters` its final u_i of request.points: each re-fit starts from
+// them (the points' nearest feet would jump between the branches of a
+// curve that crosses itself; empty: the feet, while they stay in order).
 struct KnotRemovalOutcome {
   BSplineCurve curve;  // the accepted curve, with the knots that could go removed
+  std::vector<double> parameters;  // its u_i
   int removed = 0;     // interior knots removed
   int trials = 0;      // re-fits made
 };
 KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitRequest& request,
                                          const BSplineCurve& accepted,
+                                         const std::vector<double>& parameters,
                                          const PolylineDistanceField& field, double tolerance_mm,
                                          int max_trials,
                                          const std::function<bool(const BSplineCurve&)>& acceptable);
+
+// Knot redistribution where the band allows: the adaptive fit's knots sit
+// where its rounds of insertion put them, more than the band needs where
+// the rounds overshot. Knots placed by the curve's own need instead (the
+// density |C''''|^(1/4) of the accepted curve, estimated from the jumps of
+// its third derivative, solvers/knot_vector.h EquidistributedCubicKnots)
+// are tried for fewer control points, the count bisected between 4 and the
+// accepted fit's; the smallest whose re-fit is inside the band both ways
+// and `acceptable` wins, within `max_trials` re-fits. Same contract and
+// outcome as RemoveKnotsInsideBand (removed = control points saved).
+KnotRemovalOutcome RedistributeKnotsInsideBand(
+    const CurveFitter& fitter, const FitRequest& request, const BSplineCurve& accepted,
+    const std::vector<double>& parameters, const PolylineDistanceField& field, double tolerance_mm, int max_trials,
+    const std::function<bool(const BSplineCurve&)>& acceptable);
 
 }  // namespace tpfit

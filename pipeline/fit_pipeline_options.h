@@ -85,6 +85,10 @@ struct SpanMethodOptions {
   // need (pipeline/band_fit.h RemoveKnotsInsideBand; count, 0 = off; only
   // fitters that fit on given knots, i.e. ceres).
   int knot_removal_trials = 8;
+  // Re-fits spent per accepted span fit bisecting the control point count
+  // on knots placed by the curve's need, before the removal (band_fit.h
+  // RedistributeKnotsInsideBand; count, 0 = off; ceres only).
+  int knot_redistribution_trials = 10;
   // The C2 fitter of whole spans: similarity-invariant energy scaling
   // (solvers/energy_weight_scaling.h) and a cap sized for long spans.
   CeresCurveFitterOptions c2_fit = DefaultSpanC2FitOptions();

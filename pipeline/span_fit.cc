@@ -114,10 +114,16 @@ struct RangeFitter {
         options.span.max_curvature_ratio * PolylineCurvature(points) + band_curvature;
     const double k = SampledMaxCurvature(fit.curve);
     if (k <= ceiling) {
-      const KnotRemovalOutcome fewer = RemoveKnotsInsideBand(
-          fitter, fit.request, fit.curve, field, tolerance, options.span.knot_removal_trials,
-          [&](const BSplineCurve& c) { return SampledMaxCurvature(c) <= ceiling; });
-      out->stats.knots_removed += fewer.removed;
+      const auto gentle = [&](const BSplineCurve& c) { return SampledMaxCurvature(c) <= ceiling; };
+      const KnotRemovalOutcome placed =
+          RedistributeKnotsInsideBand(fitter, fit.request, fit.curve, fit.parameters, field,
+                                      tolerance,
+                                      options.span.knot_redistribution_trials, gentle);
+      const KnotRemovalOutcome fewer =
+          RemoveKnotsInsideBand(fitter, fit.request, placed.curve, placed.parameters, field,
+                                tolerance,
+                                options.span.knot_removal_trials, gentle);
+      out->stats.knots_removed += placed.removed + fewer.removed;
       return fewer.curve;
     }
     *why = "max curvature " + std::to_string(k) + " 1/mm above the points' " +

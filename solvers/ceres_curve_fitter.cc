@@ -154,6 +154,7 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     const ControlPointFitOutput fit = FitControlPoints(fit_options, input);
     result.iterations = 1;
     result.curve = fit.curve;
+    result.parameters = fit.parameters;
     result.reported_max_error_mm = fit.max_residual_mm;
     result.usable = fit.usable;
     result.message = fit.message;
@@ -163,6 +164,7 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     ControlPointFitOutput fit = FitControlPoints(fit_options, input);
     result.iterations = round;
     result.curve = fit.curve;
+    result.parameters = fit.parameters;
     result.reported_max_error_mm = fit.max_residual_mm;
     const bool reversed = fit.start_tangent_reversed || fit.end_tangent_reversed;
     if (!fit.usable && !(reversed && options_.knot_strategy == KnotStrategy::kAdaptive &&

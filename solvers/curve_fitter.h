@@ -42,6 +42,9 @@ struct FitResult {
   std::string message;    // why not usable, or notes (e.g. "cap hit")
   BSplineCurve curve;
   double reported_max_error_mm = -1.0;  // the fitter's own claim; -1 if none
+  // The final parameters u_i of request.points on `curve` when the fitter
+  // has them (ceres); empty otherwise.
+  std::vector<double> parameters;
   double seconds = 0.0;                 // wall time of Fit()
   int iterations = 0;                   // solver iterations or refinement rounds
 };

@@ -71,6 +71,34 @@ std::vector<double> InsertKnotValues(const std::vector<double>& knots,
   return out;
 }
 
+std::vector<double> EquidistributedCubicKnots(const std::vector<double>& breakpoints,
+                                              const std::vector<double>& density,
+                                              int num_control_points) {
+  CHECK_GE(num_control_points, 4);
+  CHECK_GE(breakpoints.size(), 2u);
+  CHECK_EQ(density.size() + 1, breakpoints.size());
+  std::vector<double> cumulative(breakpoints.size(), 0.0);
+  for (std::size_t s = 0; s < density.size(); ++s) {
+    CHECK_GE(density[s], 0.0);
+    cumulative[s + 1] = cumulative[s] + density[s] * (breakpoints[s + 1] - breakpoints[s]);
+  }
+  const double total = cumulative.back();
+  CHECK_GT(total, 0.0);
+  std::vector<double> out(4, 0.0);
+  const int interior = num_control_points - 4;
+  std::size_t s = 0;
+  for (int i = 1; i <= interior; ++i) {
+    const double target = total * i / (interior + 1);
+    while (s + 1 < density.size() && cumulative[s + 1] < target) ++s;
+    const double share = density[s] > 0.0 ? (target - cumulative[s]) / density[s] : 0.0;
+    const double u = std::clamp(breakpoints[s] + share, breakpoints[s], breakpoints[s + 1]);
+    // Knots closer than the fit can tell apart are merged into the next.
+    if (u > out.back() + kMinKnotGap && u < 1.0 - kMinKnotGap) out.push_back(u);
+  }
+  out.insert(out.end(), 4, 1.0);
+  return out;
+}
+
 std::vector<double> SpanMidpoints(const std::vector<double>& knots, const std::vector<int>& spans) {
   std::vector<double> out;
   out.reserve(spans.size());

@@ -28,6 +28,17 @@ std::vector<double> DoubleInteriorKnots(const std::vector<double>& knots);
 std::vector<double> InsertKnotValues(const std::vector<double>& knots,
                                      const std::vector<double>& values);
 
+// Clamped cubic knots for `num_control_points` (>= 4) whose interior knots
+// split [0, 1] into pieces of equal integral of a piecewise constant
+// `density` (density[s] on [breakpoints[s], breakpoints[s+1]]; breakpoints
+// ascending from 0 to 1, density >= 0 with a positive integral). With the
+// density |f''''|^(1/4) of a curve this is de Boor's knot placement for
+// cubic approximation: the error of a cubic piece of length h goes as
+// h^4 |f''''|, so equal shares of the integral equalize it.
+std::vector<double> EquidistributedCubicKnots(const std::vector<double>& breakpoints,
+                                              const std::vector<double>& density,
+                                              int num_control_points);
+
 // Midpoints of the given spans (span index s: [knots[s], knots[s+1]]).
 std::vector<double> SpanMidpoints(const std::vector<double>& knots, const std::vector<int>& spans);
 

@@ -1,10 +1,11 @@
-// RemoveKnotsInsideBand: an accepted fit keeps only the knots the two-sided
-// band needs. Checked by independent code both ways (exact point distances,
+// RemoveKnotsInsideBand and RedistributeKnotsInsideBand: an accepted fit
+// keeps only the knots the two-sided band needs. Checked by independent code both ways (exact point distances,
 // dense curve samples against the polyline), and against a fitter that
 // cannot fit on given knots (nothing may change).
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/curve_polyline_bound.h"
@@ -58,7 +59,7 @@ TEST(KnotRemoval, RemovesKnotsTheBandDoesNotNeedAndStaysInside) {
   FitRequest accepted = request;
   accepted.knots.clear();  // removal supplies its own
   const KnotRemovalOutcome fewer = RemoveKnotsInsideBand(
-      fitter, accepted, dense.curve, field, kToleranceMm, 8,
+      fitter, accepted, dense.curve, dense.parameters, field, kToleranceMm, 8,
       [](const BSplineCurve&) { return true; });
   EXPECT_GT(fewer.removed, 60);
   EXPECT_EQ(fewer.curve.NumControlPoints(), 120 - fewer.removed);
@@ -75,7 +76,7 @@ TEST(KnotRemoval, AnAcceptabilityVetoKeepsEveryKnot) {
   FitRequest accepted = request;
   accepted.knots.clear();
   const KnotRemovalOutcome kept = RemoveKnotsInsideBand(
-      fitter, accepted, dense.curve, field, kToleranceMm, 8,
+      fitter, accepted, dense.curve, dense.parameters, field, kToleranceMm, 8,
       [](const BSplineCurve&) { return false; });
   EXPECT_EQ(kept.removed, 0);
   EXPECT_EQ(kept.curve.knots, dense.curve.knots);
@@ -98,11 +99,102 @@ TEST(KnotRemoval, AFitterThatCannotFitOnGivenKnotsChangesNothing) {
   FitRequest accepted = DenseRequest();
   accepted.knots.clear();
   const KnotRemovalOutcome same = RemoveKnotsInsideBand(
-      OwnKnotsFitter(), accepted, dense.curve, field, kToleranceMm, 8,
+      OwnKnotsFitter(), accepted, dense.curve, dense.parameters, field, kToleranceMm, 8,
       [](const BSplineCurve&) { return true; });
   EXPECT_EQ(same.removed, 0);
   EXPECT_EQ(same.trials, 0);
   EXPECT_EQ(same.curve.knots, dense.curve.knots);
+}
+
+TEST(KnotRedistribution, AFitterThatCannotFitOnGivenKnotsChangesNothing) {
+  const FitResult dense = CeresCurveFitter(CeresCurveFitterOptions()).Fit(DenseRequest());
+  ASSERT_TRUE(dense.usable) << dense.message;
+  const PolylineDistanceField field(Wave());
+  FitRequest accepted = DenseRequest();
+  accepted.knots.clear();
+  const KnotRemovalOutcome same = RedistributeKnotsInsideBand(
+      OwnKnotsFitter(), accepted, dense.curve, dense.parameters, field, kToleranceMm, 8,
+      [](const BSplineCurve&) { return true; });
+  EXPECT_EQ(same.removed, 0);
+  EXPECT_EQ(same.curve.knots, dense.curve.knots);
+}
+
+// A straight line with one narrow bump: uniform knots fine enough for the
+// bump are far too fine elsewhere; knots placed by the curve's need save
+// most of them, and more than removal alone in the same number of re-fits.
+std::vector<Eigen::Vector3d> BumpedLine() {
+  std::vector<Eigen::Vector3d> p;
+  for (int i = 0; i <= 600; ++i) {
+    const double x = 0.1 * i - 30.0;
+    p.emplace_back(x, 1.5 * std::exp(-x * x / 2.0), 0.0);
+  }
+  return p;
+}
+
+TEST(KnotRedistribution, PlacesKnotsWhereTheCurveNeedsThemAndStaysInside) {
+  const CeresCurveFitter fitter{CeresCurveFitterOptions()};
+  FitRequest request;
+  request.points = BumpedLine();
+  request.tolerance_mm = kToleranceMm;
+  request.knots = ClampedUniformKnots(150, 3);
+  const FitResult dense = fitter.Fit(request);
+  ASSERT_TRUE(dense.usable) << dense.message;
+  ExpectInsideBothWays(dense.curve, request.points);
+
+  const PolylineDistanceField field(request.points);
+  request.knots.clear();
+  const auto any = [](const BSplineCurve&) { return true; };
+  const KnotRemovalOutcome placed = RedistributeKnotsInsideBand(
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, any);
+  EXPECT_LE(placed.trials, 10);
+  EXPECT_EQ(placed.curve.NumControlPoints(), 150 - placed.removed);
+  EXPECT_LT(placed.curve.NumControlPoints(), 30);
+  ExpectInsideBothWays(placed.curve, request.points);
+  // Half of the knots at most lie outside the bump's [-4, 4] mm (u in
+  // about [0.43, 0.57]).
+  int outside = 0, interior = 0;
+  for (std::size_t j = 4; j + 4 < placed.curve.knots.size(); ++j, ++interior) {
+    const double x = placed.curve.Evaluate(placed.curve.knots[j]).x();
+    if (std::abs(x) > 4.0) ++outside;
+  }
+  EXPECT_LE(2 * outside, interior);
+
+  const KnotRemovalOutcome removed = RemoveKnotsInsideBand(
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, any);
+  EXPECT_GT(placed.removed, removed.removed);
+}
+
+// A figure eight sampled unevenly crosses itself (the points' nearest feet
+// can jump between its branches at the crossing; removal starts from the
+// fit's own parameters instead): the curve stays inside the band and the
+// parameters returned are the points' on the returned curve.
+TEST(KnotRemoval, KeepsACurveThatCrossesItselfInsideAndReturnsItsParameters) {
+  std::vector<Eigen::Vector3d> eight;
+  for (int i = 0; i <= 500; ++i) {
+    const double t = 2.0 * M_PI * std::pow(i / 500.0, 1.3);
+    eight.emplace_back(10.0 * std::sin(t), 5.0 * std::sin(2.0 * t), 0.0);
+  }
+  const CeresCurveFitter fitter{CeresCurveFitterOptions()};
+  FitRequest request;
+  request.points = eight;
+  request.tolerance_mm = kToleranceMm;
+  request.knots = ClampedUniformKnots(160, 3);
+  const FitResult dense = fitter.Fit(request);
+  ASSERT_TRUE(dense.usable) << dense.message;
+  ASSERT_EQ(dense.parameters.size(), eight.size());
+  ExpectInsideBothWays(dense.curve, eight);
+  const PolylineDistanceField field(eight);
+  request.knots.clear();
+  const KnotRemovalOutcome fewer = RemoveKnotsInsideBand(
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 8,
+      [](const BSplineCurve&) { return true; });
+  EXPECT_GT(fewer.removed, 60);
+  ASSERT_EQ(fewer.parameters.size(), eight.size());
+  EXPECT_TRUE(std::is_sorted(fewer.parameters.begin(), fewer.parameters.end()));
+  for (std::size_t i = 0; i < eight.size(); ++i) {
+    EXPECT_LE((fewer.curve.Evaluate(fewer.parameters[i]) - eight[i]).norm(), kToleranceMm) << i;
+  }
+  ExpectInsideBothWays(fewer.curve, eight);
 }
 
 }  // namespace

@@ -69,5 +69,26 @@ TEST(SpanMidpoints, AreHalfwayBetweenSpanEnds) {
   EXPECT_DOUBLE_EQ(mid[1], 0.6);
 }
 
+TEST(EquidistributedCubicKnots, UniformDensityGivesUniformKnots) {
+  const std::vector<double> k = EquidistributedCubicKnots({0.0, 0.3, 1.0}, {2.0, 2.0}, 9);
+  const std::vector<double> uniform = UniformCubicKnots(9);
+  ASSERT_EQ(k.size(), uniform.size());
+  for (std::size_t i = 0; i < k.size(); ++i) EXPECT_NEAR(k[i], uniform[i], 1e-12) << i;
+}
+
+TEST(EquidistributedCubicKnots, EachPieceHoldsAnEqualShareOfTheDensity) {
+  // Density 3 on [0, 0.5], 1 on [0.5, 1]: three quarters of the integral,
+  // and so of the pieces, on the first half.
+  const std::vector<double> k = EquidistributedCubicKnots({0.0, 0.5, 1.0}, {3.0, 1.0}, 11);
+  ASSERT_EQ(k.size(), 15u);  // 7 interior knots, 8 pieces
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(k[i], 0.0);
+  for (int i = 11; i < 15; ++i) EXPECT_EQ(k[i], 1.0);
+  for (int i = 1; i <= 7; ++i) {
+    const double share = i / 8.0 * 2.0;  // of the integral 2
+    const double expected = share <= 1.5 ? share / 3.0 : 0.5 + (share - 1.5);
+    EXPECT_NEAR(k[3 + i], expected, 1e-12) << i;
+  }
+}
+
 }  // namespace
 }  // namespace tpfit
