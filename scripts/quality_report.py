@@ -110,7 +110,10 @@ def main():
             write_butterfly(path)
         name = os.path.splitext(os.path.basename(path))[0]
         eps = estimate_eps(binary, path)
-        for label, tol in (("0.01", 0.01), ("2eps", max(0.01, 2 * eps))):
+        tolerances = [("0.01", 0.01), ("2eps", max(0.01, 2 * eps))]
+        if tolerances[1][1] == 0.01:  # 2 eps under the floor: the same fit, once
+            tolerances = [("0.01 = 2eps floor", 0.01)]
+        for label, tol in tolerances:
             for method in METHODS:
                 work = os.path.join(out_dir, "work", "%s_%s_%s" % (name, label, method))
                 r = fit(binary, path, tol, method, work)
@@ -139,7 +142,8 @@ def main():
         f.write("Made on %s by `scripts/quality-report.sh`%s. " % (
             time.strftime("%Y-%m-%d"), " at commit " + rev if rev else ""))
         f.write("eps: the CAM chordal tolerance read back "
-                "by `tpfit fit --estimate_tolerance`; 2eps rows use max(0.01, 2 eps). Fitted "
+                "by `tpfit fit --estimate_tolerance`; 2eps rows use max(0.01, 2 eps), and a file whose 2 eps is under "
+                "0.01 mm has one row per method. Fitted "
                 "share: subsections (span method: spans and halves) not left as G1 fallbacks, "
                 "of which the straight spans written as one move are given as lines. C2 breaks: "
                 "the C2 rule on the stations, the same detector on both sides.\n\n")
@@ -151,9 +155,10 @@ def main():
                 f.write("| %s | %s | %s | error: %s |\n" % (r["file"], g(r["tol_mm"]), r["method"],
                                                           r["error"]))
                 continue
+            tol = g(r["tol_mm"]) + (" (2eps floor)" if "floor" in r["tol_label"] else "")
             f.write("| %s | %s | %s | %.0f %% (%.0f %%) | %.2f | %d -> %d | %s -> %s | %s -> %s | %d | "
                     "%s / %s | %.1f |\n" % (
-                        r["file"], g(r["tol_mm"]), r["method"], 100 * r["spline_share"],
+                        r["file"], tol, r["method"], 100 * r["spline_share"],
                         100 * r["line_share"],
                         r["moves_per_block"], r["c2_in"], r["c2_out"], g(r["kmax_in"]),
                         g(r["kmax_out"]), g(r["cycle_in"], 5), g(r["cycle_out"], 5),
