@@ -14,6 +14,7 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kSecondsPerMinute = 60.0;
+constexpr std::size_t kNoJunction = std::numeric_limits<std::size_t>::max();
 
 bool Fail(std::string* why, const std::string& message) {
   if (why != nullptr) *why = message;
@@ -46,13 +47,19 @@ double RadiusSpeedLimit(double radius_mm, const MachineLimits& limits) {
                   std::cbrt(limits.max_jerk_mm_per_s3 * radius_mm * radius_mm));
 }
 
-// Junction-deviation corner speed for unit directions a (in) and b (out).
+// Junction-deviation corner speed for unit directions a (in) and b (out)
+// between moves at least `shorter_move_mm` long.
 double JunctionSpeedLimit(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                          const MachineLimits& limits) {
+                          double shorter_move_mm, const MachineLimits& limits) {
   const double cos_phi = std::clamp(a.dot(b), -1.0, 1.0);
   const double cos_half = std::sqrt(0.5 * (1.0 + cos_phi));  // cos(phi / 2)
   if (cos_half >= 1.0) return kInfinity;
-  const double radius_mm = limits.junction_deviation_mm * cos_half / (1.0 - cos_half);
+  double radius_mm = limits.junction_deviation_mm * cos_half / (1.0 - cos_half);
+  if (limits.corner_arc_within_moves) {
+    // Tangent length R tan(phi/2) <= half the shorter move.
+    const double sin_half = std::sqrt(std::max(0.0, 1.0 - cos_half * cos_half));
+    if (sin_half > 0.0) radius_mm = std::min(radius_mm, 0.5 * shorter_move_mm * cos_half / sin_half);
+  }
   return RadiusSpeedLimit(radius_mm, limits);
 }
 
@@ -139,7 +146,8 @@ double EstimatePolylineCycleTime(const Polyline& points, const std::vector<doubl
   }
   std::vector<double> station(lengths.size() + 1, kInfinity);
   for (std::size_t i = 1; i < lengths.size(); ++i) {
-    station[i] = JunctionSpeedLimit(directions[i - 1], directions[i], limits);
+    station[i] = JunctionSpeedLimit(directions[i - 1], directions[i],
+                                    std::min(lengths[i - 1], lengths[i]), limits);
   }
   return ScanCycleTime(lengths, station, caps, limits.max_acceleration_mm_per_s2);
 }
@@ -152,6 +160,7 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
   std::vector<double> lengths, caps, station;
   Eigen::Vector3d previous_end_tangent = Eigen::Vector3d::Zero();
   double previous_radius_limit = kInfinity;  // curvature bound at the last station
+  double previous_span_mm = kInfinity;       // arc length of the last knot span
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const BSplineCurve& curve = curves[c];
     const double speed = CommandedSpeed(feed_mm_per_min[c], limits);
@@ -168,6 +177,8 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
           std::max(1, static_cast<int>(std::ceil(polygon_mm / limits.spline_sample_spacing_mm)));
       const std::size_t first_segment = lengths.size();
       Eigen::Vector3d last_point = Eigen::Vector3d::Zero();
+      std::size_t junction_station = kNoJunction;
+      Eigen::Vector3d junction_in, junction_out;
       for (int k = 0; k <= steps; ++k) {
         const double u = k == steps ? breaks[j + 1] : breaks[j] + (breaks[j + 1] - breaks[j]) * k / steps;
         Eigen::Vector3d d[3];
@@ -180,12 +191,16 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
         if (k == 0) {
           // The span's start is the previous span's (or curve's) end station:
           // a corner there (a C0 knot of a degree-1 G1 fallback, or a join
-          // between curves) is a junction like a G01 vertex.
+          // between curves) is a junction like a G01 vertex, between this
+          // span and the last (their lengths are known once this one is
+          // sampled, below).
           if (station.empty()) {
             station.push_back(radius_limit);
           } else {
-            station.back() = std::min({station.back(), radius_limit,
-                                       JunctionSpeedLimit(previous_end_tangent, tangent, limits)});
+            station.back() = std::min(station.back(), radius_limit);
+            junction_station = station.size() - 1;
+            junction_in = previous_end_tangent;
+            junction_out = tangent;
           }
           previous_radius_limit = std::min(previous_radius_limit, radius_limit);
           last_point = d[0];
@@ -212,6 +227,13 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
       for (std::size_t i = first_segment; i < lengths.size(); ++i) {
         caps[i] = std::min(caps[i], span_mm * limits.block_rate_per_s);
       }
+      if (junction_station != kNoJunction) {
+        station[junction_station] =
+            std::min(station[junction_station],
+                     JunctionSpeedLimit(junction_in, junction_out,
+                                        std::min(previous_span_mm, span_mm), limits));
+      }
+      previous_span_mm = span_mm;
     }
   }
   if (lengths.empty()) return 0.0;

@@ -9,6 +9,12 @@
 //   within junction_deviation_mm of the vertex, R = d cos(phi/2)/(1-cos(phi/2)),
 //   and v <= sqrt(a_max R) (centripetal acceleration) and
 //   v <= cbrt(j_max R^2) (centripetal jerk v^3/R^2). phi = 0 gives no limit.
+//   The arc must also fit on the two moves (corner_arc_within_moves): its
+//   tangent length R tan(phi/2) at most half the shorter move, so that
+//   neighbouring corner arcs do not overlap. Without that, a dense G01
+//   polyline on a circle of radius r would corner as if it were a circle of
+//   radius 8 d / phi^2, far larger than r for short moves, and run faster than
+//   the circle it approximates; with it, it runs as that circle does.
 //   Spline station with curvature k: v <= sqrt(a_max / k), v <= cbrt(j_max / k^2),
 //   on the sample segments either side of it too (a bound along the curve).
 //   An interior knot where a curve is only C0 (degree-1 G1 fallbacks) and a
@@ -42,6 +48,9 @@ struct MachineLimits {
   double block_rate_per_s = 1000.0;
   // Junction deviation of the G01 corner model (mm).
   double junction_deviation_mm = 0.01;
+  // The corner arc of the junction model fits on the two moves (see above);
+  // false gives grbl's plain junction deviation.
+  bool corner_arc_within_moves = true;
   // Spacing of the curvature samples along a spline (mm): each knot span
   // gets one uniform parameter step per this length of its control polygon.
   double spline_sample_spacing_mm = 0.1;

@@ -71,6 +71,7 @@ void WriteLimits(const MachineLimits& l, JsonWriter* w) {
       .Field("max_jerk_mm_per_s3", l.max_jerk_mm_per_s3)
       .Field("block_rate_per_s", l.block_rate_per_s)
       .Field("junction_deviation_mm", l.junction_deviation_mm)
+      .Field("corner_arc_within_moves", l.corner_arc_within_moves)
       .Field("spline_sample_spacing_mm", l.spline_sample_spacing_mm)
       .EndObject();
 }

@@ -232,6 +232,9 @@ void AddEvaluationRows(std::vector<FitOptionBinding>* t) {
                       "cycle time: controller block rate (blocks/s); 0: unlimited"));
   t->push_back(Double(KEY_FIELD(machine.junction_deviation_mm), Closed(0, kBig),
                       "cycle time: junction deviation of the G01 corner model (mm)"));
+  t->push_back(Bool(KEY_FIELD(machine.corner_arc_within_moves),
+                    "cycle time: the corner arc fits on its two moves (false: grbl's plain "
+                    "junction deviation)"));
   t->push_back(Double(KEY_FIELD(machine.spline_sample_spacing_mm), OpenLow(0, kBig),
                       "cycle time: curvature sample spacing along splines (mm)"));
 }

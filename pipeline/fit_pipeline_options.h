@@ -87,8 +87,10 @@ struct SpanMethodOptions {
   int knot_removal_trials = 8;
   // Re-fits spent per accepted span fit bisecting the control point count
   // on knots placed by the curve's need, before the removal (band_fit.h
-  // RedistributeKnotsInsideBand; count, 0 = off; ceres only).
-  int knot_redistribution_trials = 10;
+  // RedistributeKnotsInsideBand; count, 0 = off; ceres only). 6: at 0.01 mm
+  // mb31 has the same control points as with 10 in a tenth less fit time,
+  // the butterfly 524 against 531 (4: 540).
+  int knot_redistribution_trials = 6;
   // The C2 fitter of whole spans: similarity-invariant energy scaling
   // (solvers/energy_weight_scaling.h) and a cap sized for long spans.
   CeresCurveFitterOptions c2_fit = DefaultSpanC2FitOptions();

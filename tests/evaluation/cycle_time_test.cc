@@ -85,6 +85,31 @@ TEST(CycleTime, SplineCurvatureLimitsSpeed) {
   EXPECT_LT(t, 2 * M_PI / 10.0 + 0.2);
 }
 
+// A dense G01 polyline on a circle runs as that circle does: each corner
+// arc must fit on its two moves, so it is the circle itself (R = r cos of
+// half the turn). grbl's plain junction deviation would give every vertex
+// the arc R ~ 8 d / phi^2 (262 mm here, against r = 2 mm) and run the
+// polyline at feed, faster than the circle it approximates.
+TEST(CycleTime, ADenseChordedCircleCornersNoFasterThanTheCircle) {
+  constexpr double kRadius = 2.0, kAccel = 2000.0, kFeed = 6000.0;
+  MachineLimits l = Unlimited();
+  l.max_acceleration_mm_per_s2 = kAccel;
+  l.junction_deviation_mm = 0.01;
+  const int turns = 5;
+  const AnalyticSamples circle = CircleArc(kRadius, 2 * M_PI * turns, 180 * turns + 1);  // 2 deg
+  const std::vector<double> feeds(circle.points.size() - 1, kFeed);
+  const double v = std::sqrt(kAccel * kRadius);  // the circle's speed, 63.2 mm/s < feed
+  const double length = 2 * M_PI * kRadius * turns;
+  // Cruise at v, plus v / (2 a) for each of the two ramps.
+  const double circle_time = length / v + v / kAccel;
+  EXPECT_NEAR(EstimatePolylineCycleTime(circle.points, feeds, l), circle_time, 0.01 * circle_time);
+  // The same polyline as a degree-1 spline (a G1 fallback) alike.
+  EXPECT_NEAR(EstimateSplineCycleTime({BSplineFromControlPoints(circle.points, 1)}, {kFeed}, l),
+              circle_time, 0.01 * circle_time);
+  l.corner_arc_within_moves = false;
+  EXPECT_LT(EstimatePolylineCycleTime(circle.points, feeds, l), 0.7 * circle_time);
+}
+
 TEST(MachineLimits, InvalidValuesAreRejected) {
   std::string why;
   EXPECT_TRUE(MachineLimits().IsValid(&why)) << why;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "geometry/curve_polyline_bound.h"
@@ -173,18 +174,18 @@ TEST(TwoSidedBand, ALongMoveBetweenDenseArcsStaysInside) {
   }
 }
 
-// Every corpus file at 0.01 and 0.001 mm, g1 and sinumerik dialects.
-class CorpusBand : public ::testing::TestWithParam<std::string> {};
+// Every corpus file at 0.01 and 0.001 mm, g1 and sinumerik dialects; one
+// test per file and tolerance, so that the largest files' two halves run
+// side by side.
+class CorpusBand : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
 
 TEST_P(CorpusBand, BothMaximaWithinTheTolerance) {
-  const Program program = Read(fs::path(TPFIT_DATA_DIR) / "gcode" / GetParam());
-  for (double tol : {0.01, 0.001}) {
-    const ToolPathFitResult fit = FitToolPath(program.toolpath, Options(tol));
-    for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik}) {
-      const BandOutcome o = Measure(program, fit, tol, d);
-      ExpectInsideBothWays(o, tol, GetParam() + " at " + std::to_string(tol) + " " +
-                                       SplineDialectName(d));
-    }
+  const auto& [name, tol] = GetParam();
+  const Program program = Read(fs::path(TPFIT_DATA_DIR) / "gcode" / name);
+  const ToolPathFitResult fit = FitToolPath(program.toolpath, Options(tol));
+  for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik}) {
+    const BandOutcome o = Measure(program, fit, tol, d);
+    ExpectInsideBothWays(o, tol, name + " at " + std::to_string(tol) + " " + SplineDialectName(d));
   }
 }
 
@@ -198,14 +199,17 @@ std::vector<std::string> CorpusFiles() {
   return names;
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, CorpusBand, ::testing::ValuesIn(CorpusFiles()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string n = info.param;
-                           for (char& c : n) {
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           }
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, CorpusBand, ::testing::Combine(::testing::ValuesIn(CorpusFiles()),
+                                           ::testing::Values(0.01, 0.001)),
+    [](const ::testing::TestParamInfo<std::tuple<std::string, double>>& info) {
+      std::string n = std::get<0>(info.param) +
+                      (std::get<1>(info.param) == 0.01 ? "_at_0_01mm" : "_at_0_001mm");
+      for (char& c : n) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      }
+      return n;
+    });
 
 }  // namespace
 }  // namespace tpfit
