@@ -194,21 +194,44 @@ std::vector<double> StartParameters(const FitRequest& request, const BSplineCurv
 }
 
 // `request` re-fitted on `knots`: the fit when it is inside the band both
-// ways and acceptable.
+// ways and acceptable. A least-squares fit spends the band unevenly (a few
+// points far out, most well inside); a fit that misses by less than half
+// the tolerance again is re-weighted towards the minimax fit (Lawson: each
+// point's weight times its residual, normalized) and tried again, at most
+// `minimax_rounds` times.
 std::optional<FitResult> FitOnKnotsInsideBand(
     const CurveFitter& fitter, const FitRequest& request, std::vector<double> knots,
     const std::vector<double>& parameters, const PolylineDistanceField& field,
-    double tolerance_mm, const std::function<bool(const BSplineCurve&)>& acceptable) {
+    double tolerance_mm, int minimax_rounds,
+    const std::function<bool(const BSplineCurve&)>& acceptable) {
+  constexpr double kReach = 1.5;  // x tolerance: a miss the re-weighting may close
   FitRequest trial = request;
   trial.knots = std::move(knots);
   trial.parameters = parameters;
-  FitResult fit = fitter.Fit(trial);
-  std::string why;
-  if (fit.usable && fit.curve.degree == 3 && fit.curve.IsValid(&why) &&
-      MeasureBand(fit.curve, field, tolerance_mm).Within(tolerance_mm) && acceptable(fit.curve)) {
-    return fit;
+  const std::size_t n = request.points.size();
+  for (int round = 0;; ++round) {
+    FitResult fit = fitter.Fit(trial);
+    std::string why;
+    if (!fit.usable || fit.curve.degree != 3 || !fit.curve.IsValid(&why)) return std::nullopt;
+    const BandDeviation band = MeasureBand(fit.curve, field, tolerance_mm);
+    if (band.Within(tolerance_mm)) {
+      if (acceptable(fit.curve)) return fit;
+      return std::nullopt;
+    }
+    if (round >= minimax_rounds || fit.parameters.size() != n ||
+        !(std::max(band.points_mm, band.path_mm) <= kReach * tolerance_mm)) {
+      return std::nullopt;
+    }
+    if (trial.point_weights.size() != n) trial.point_weights.assign(n, 1.0);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = (fit.curve.Evaluate(fit.parameters[i]) - request.points[i]).norm();
+      trial.point_weights[i] *= std::max(r, 0.01 * tolerance_mm);
+      sum += trial.point_weights[i];
+    }
+    for (double& w : trial.point_weights) w *= static_cast<double>(n) / sum;
+    trial.parameters = fit.parameters;
   }
-  return std::nullopt;
 }
 
 // |C''''|^(1/4) per breakpoint interval of a cubic, from the jumps of its
@@ -253,7 +276,7 @@ std::vector<double> KnotDensity(const BSplineCurve& c, const std::vector<double>
 KnotRemovalOutcome RedistributeKnotsInsideBand(
     const CurveFitter& fitter, const FitRequest& request, const BSplineCurve& accepted,
     const std::vector<double>& parameters, const PolylineDistanceField& field,
-    double tolerance_mm, int max_trials,
+    double tolerance_mm, int max_trials, int minimax_rounds,
     const std::function<bool(const BSplineCurve&)>& acceptable) {
   KnotRemovalOutcome out;
   out.curve = accepted;
@@ -268,7 +291,7 @@ KnotRemovalOutcome RedistributeKnotsInsideBand(
     ++out.trials;
     std::optional<FitResult> fit =
         FitOnKnotsInsideBand(fitter, request, EquidistributedCubicKnots(breakpoints, density, m),
-                             start, field, tolerance_mm, acceptable);
+                             start, field, tolerance_mm, minimax_rounds, acceptable);
     if (fit && fit->curve.NumControlPoints() < out.curve.NumControlPoints()) {
       out.curve = std::move(fit->curve);
       out.parameters = std::move(fit->parameters);
@@ -285,7 +308,7 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
                                          const BSplineCurve& accepted,
                                          const std::vector<double>& accepted_parameters,
                                          const PolylineDistanceField& field, double tolerance_mm,
-                                         int max_trials,
+                                         int max_trials, int minimax_rounds,
                                          const std::function<bool(const BSplineCurve&)>& acceptable) {
   KnotRemovalOutcome out;
   out.curve = accepted;
@@ -311,7 +334,8 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
     }
     ++out.trials;
     std::optional<FitResult> fit =
-        FitOnKnotsInsideBand(fitter, request, knots, parameters, field, tolerance_mm, acceptable);
+        FitOnKnotsInsideBand(fitter, request, knots, parameters, field, tolerance_mm,
+                             minimax_rounds, acceptable);
     if (fit) {
       out.curve = std::move(fit->curve);
       out.parameters = std::move(fit->parameters);

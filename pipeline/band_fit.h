@@ -101,7 +101,9 @@ BandFitOutcome FitInsideBand(const CurveFitter& fitter, const std::vector<Eigen:
 // times the local knot spacing cubed, no two neighbours in one batch) are
 // removed and the piece re-fitted on the remaining knots; a batch is kept
 // when the re-fit is inside the band both ways and `acceptable`, and halved
-// otherwise, for at most `max_trials` re-fits. `fitter` must fit on given
+// otherwise, for at most `max_trials` re-fits; a re-fit that misses by less
+// than half the tolerance again is re-weighted towards the minimax fit
+// (Lawson) up to `minimax_rounds` times first. `fitter` must fit on given
 // knots (CurveFitter::FitsOnGivenKnots); `request` is the accepted fit's and
 // `parameters` its final u_i of request.points: each re-fit starts from
 // them (the points' nearest feet would jump between the branches of a
@@ -116,7 +118,7 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
                                          const BSplineCurve& accepted,
                                          const std::vector<double>& parameters,
                                          const PolylineDistanceField& field, double tolerance_mm,
-                                         int max_trials,
+                                         int max_trials, int minimax_rounds,
                                          const std::function<bool(const BSplineCurve&)>& acceptable);
 
 // Knot redistribution where the band allows: the adaptive fit's knots sit
@@ -130,7 +132,8 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
 // outcome as RemoveKnotsInsideBand (removed = control points saved).
 KnotRemovalOutcome RedistributeKnotsInsideBand(
     const CurveFitter& fitter, const FitRequest& request, const BSplineCurve& accepted,
-    const std::vector<double>& parameters, const PolylineDistanceField& field, double tolerance_mm, int max_trials,
+    const std::vector<double>& parameters, const PolylineDistanceField& field,
+    double tolerance_mm, int max_trials, int minimax_rounds,
     const std::function<bool(const BSplineCurve&)>& acceptable);
 
 }  // namespace tpfit

@@ -91,6 +91,12 @@ struct SpanMethodOptions {
   // mb31 has the same control points as with 10 in a tenth less fit time,
   // the butterfly 524 against 531 (4: 540).
   int knot_redistribution_trials = 6;
+  // Lawson re-weightings towards the minimax fit of a knot re-placement or
+  // removal re-fit that misses the band by a little (count, 0 = plain least
+  // squares). 2: at 2 eps, moves per sinumerik block lhchips 2.71 -> 2.89,
+  // insole 2.08 -> 2.24, flower 2.33 -> 2.49, butterfly (0.01 mm) 524 -> 458
+  // control points, for 10-20 % more fit time; 3 or 4 did no better.
+  int minimax_rounds = 2;
   // The C2 fitter of whole spans: similarity-invariant energy scaling
   // (solvers/energy_weight_scaling.h) and a cap sized for long spans.
   CeresCurveFitterOptions c2_fit = DefaultSpanC2FitOptions();

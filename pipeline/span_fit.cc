@@ -118,11 +118,13 @@ struct RangeFitter {
       const KnotRemovalOutcome placed =
           RedistributeKnotsInsideBand(fitter, fit.request, fit.curve, fit.parameters, field,
                                       tolerance,
-                                      options.span.knot_redistribution_trials, gentle);
+                                      options.span.knot_redistribution_trials,
+                                      options.span.minimax_rounds, gentle);
       const KnotRemovalOutcome fewer =
           RemoveKnotsInsideBand(fitter, fit.request, placed.curve, placed.parameters, field,
                                 tolerance,
-                                options.span.knot_removal_trials, gentle);
+                                options.span.knot_removal_trials, options.span.minimax_rounds,
+                                gentle);
       out->stats.knots_removed += placed.removed + fewer.removed;
       return fewer.curve;
     }

@@ -151,6 +151,7 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     // The caller's knot vector, once (knot removal tries these).
     input.knots = request.knots;
     if (request.parameters.size() == input.points.size()) input.parameters = request.parameters;
+    input.point_weights = request.point_weights;
     const ControlPointFitOutput fit = FitControlPoints(fit_options, input);
     result.iterations = 1;
     result.curve = fit.curve;

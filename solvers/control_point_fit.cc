@@ -79,21 +79,23 @@ void Solve(FitState* state, bool free_parameters) {
   problem_options.enable_fast_removal = false;
   ceres::Problem problem(problem_options);
   const double weight = 1.0 / static_cast<double>(in.points.size());
+  const bool weighted = in.point_weights.size() == in.points.size();
   for (std::size_t i = 0; i < in.points.size(); ++i) {
     const double u = state->parameters[i];
+    const double wi = weighted ? weight * in.point_weights[i] : weight;
     const int s = FindSpan(state->knots, kCubicDegree, u);
     double* b[kCubicOrder] = {state->Block(s - 3), state->Block(s - 2), state->Block(s - 1),
                               state->Block(s)};
     if (free_parameters) {
       double* ui = &state->parameters[i];
       problem.AddResidualBlock(FreeParameterDataResidual::Create(state->knots, s, in.points[i],
-                                                                 weight),
+                                                                 wi),
                                nullptr, b[0], b[1], b[2], b[3], ui);
       problem.SetParameterLowerBound(ui, 0, state->knots[s]);
       problem.SetParameterUpperBound(ui, 0, state->knots[s + 1]);
     } else {
       problem.AddResidualBlock(
-          FixedParameterDataResidual::Create(state->knots, u, in.points[i], weight), nullptr, b[0],
+          FixedParameterDataResidual::Create(state->knots, u, in.points[i], wi), nullptr, b[0],
           b[1], b[2], b[3]);
     }
   }

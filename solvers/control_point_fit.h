@@ -101,6 +101,8 @@ struct ControlPointFitInput {
   std::vector<Eigen::Vector3d> points;  // mm, at least 2
   std::vector<double> parameters;       // u_i in [0, 1], one per point
   std::vector<double> knots;            // clamped cubic on [0, 1], >= 4 control points
+  // Relative weights of the points' data terms (> 0; empty: all 1).
+  std::vector<double> point_weights;
   // Replace every interior knot by a double knot first (C1 pre-fit).
   bool double_interior_knots = false;
   bool fix_start_point = true;  // P0 = points.front(), constant

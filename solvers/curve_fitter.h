@@ -35,6 +35,9 @@ struct FitRequest {
   // With knots: the first u_i of the points (ascending, in [0, 1]; e.g. the
   // points projected on a previous fit); empty: chord length.
   std::vector<double> parameters;
+  // With knots: relative weights of the points in the fit (> 0, one per
+  // point; empty: all equal).
+  std::vector<double> point_weights;
 };
 
 struct FitResult {

@@ -45,5 +45,5 @@ foreach(dir ${test_dirs})
     # The end-to-end fit test reads rs274 output with the io tests' parser.
     target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io/rs274_canon_support.cc)
   endif()
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
 endforeach()

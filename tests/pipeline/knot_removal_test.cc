@@ -59,7 +59,7 @@ TEST(KnotRemoval, RemovesKnotsTheBandDoesNotNeedAndStaysInside) {
   FitRequest accepted = request;
   accepted.knots.clear();  // removal supplies its own
   const KnotRemovalOutcome fewer = RemoveKnotsInsideBand(
-      fitter, accepted, dense.curve, dense.parameters, field, kToleranceMm, 8,
+      fitter, accepted, dense.curve, dense.parameters, field, kToleranceMm, 8, 0,
       [](const BSplineCurve&) { return true; });
   EXPECT_GT(fewer.removed, 60);
   EXPECT_EQ(fewer.curve.NumControlPoints(), 120 - fewer.removed);
@@ -76,7 +76,7 @@ TEST(KnotRemoval, AnAcceptabilityVetoKeepsEveryKnot) {
   FitRequest accepted = request;
   accepted.knots.clear();
   const KnotRemovalOutcome kept = RemoveKnotsInsideBand(
-      fitter, accepted, dense.curve, dense.parameters, field, kToleranceMm, 8,
+      fitter, accepted, dense.curve, dense.parameters, field, kToleranceMm, 8, 0,
       [](const BSplineCurve&) { return false; });
   EXPECT_EQ(kept.removed, 0);
   EXPECT_EQ(kept.curve.knots, dense.curve.knots);
@@ -99,7 +99,7 @@ TEST(KnotRemoval, AFitterThatCannotFitOnGivenKnotsChangesNothing) {
   FitRequest accepted = DenseRequest();
   accepted.knots.clear();
   const KnotRemovalOutcome same = RemoveKnotsInsideBand(
-      OwnKnotsFitter(), accepted, dense.curve, dense.parameters, field, kToleranceMm, 8,
+      OwnKnotsFitter(), accepted, dense.curve, dense.parameters, field, kToleranceMm, 8, 0,
       [](const BSplineCurve&) { return true; });
   EXPECT_EQ(same.removed, 0);
   EXPECT_EQ(same.trials, 0);
@@ -113,7 +113,7 @@ TEST(KnotRedistribution, AFitterThatCannotFitOnGivenKnotsChangesNothing) {
   FitRequest accepted = DenseRequest();
   accepted.knots.clear();
   const KnotRemovalOutcome same = RedistributeKnotsInsideBand(
-      OwnKnotsFitter(), accepted, dense.curve, dense.parameters, field, kToleranceMm, 8,
+      OwnKnotsFitter(), accepted, dense.curve, dense.parameters, field, kToleranceMm, 8, 0,
       [](const BSplineCurve&) { return true; });
   EXPECT_EQ(same.removed, 0);
   EXPECT_EQ(same.curve.knots, dense.curve.knots);
@@ -145,7 +145,7 @@ TEST(KnotRedistribution, PlacesKnotsWhereTheCurveNeedsThemAndStaysInside) {
   request.knots.clear();
   const auto any = [](const BSplineCurve&) { return true; };
   const KnotRemovalOutcome placed = RedistributeKnotsInsideBand(
-      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, any);
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, 0, any);
   EXPECT_LE(placed.trials, 10);
   EXPECT_EQ(placed.curve.NumControlPoints(), 150 - placed.removed);
   EXPECT_LT(placed.curve.NumControlPoints(), 30);
@@ -160,8 +160,30 @@ TEST(KnotRedistribution, PlacesKnotsWhereTheCurveNeedsThemAndStaysInside) {
   EXPECT_LE(2 * outside, interior);
 
   const KnotRemovalOutcome removed = RemoveKnotsInsideBand(
-      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, any);
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, 0, any);
   EXPECT_GT(placed.removed, removed.removed);
+}
+
+// Re-weighting towards the minimax fit lets fewer knots hold the band: on
+// the bump, re-placement with Lawson rounds ends with fewer control points
+// than plain least squares, still inside both ways.
+TEST(KnotRedistribution, MinimaxReweightingHoldsTheBandWithFewerControlPoints) {
+  const CeresCurveFitter fitter{CeresCurveFitterOptions()};
+  FitRequest request;
+  request.points = BumpedLine();
+  request.tolerance_mm = kToleranceMm;
+  request.knots = ClampedUniformKnots(150, 3);
+  const FitResult dense = fitter.Fit(request);
+  ASSERT_TRUE(dense.usable) << dense.message;
+  const PolylineDistanceField field(request.points);
+  request.knots.clear();
+  const auto any = [](const BSplineCurve&) { return true; };
+  const KnotRemovalOutcome plain = RedistributeKnotsInsideBand(
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, 0, any);
+  const KnotRemovalOutcome minimax = RedistributeKnotsInsideBand(
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, 2, any);
+  EXPECT_LT(minimax.curve.NumControlPoints(), plain.curve.NumControlPoints());
+  ExpectInsideBothWays(minimax.curve, request.points);
 }
 
 // A figure eight sampled unevenly crosses itself (the points' nearest feet
@@ -186,7 +208,7 @@ TEST(KnotRemoval, KeepsACurveThatCrossesItselfInsideAndReturnsItsParameters) {
   const PolylineDistanceField field(eight);
   request.knots.clear();
   const KnotRemovalOutcome fewer = RemoveKnotsInsideBand(
-      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 8,
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 8, 0,
       [](const BSplineCurve&) { return true; });
   EXPECT_GT(fewer.removed, 60);
   ASSERT_EQ(fewer.parameters.size(), eight.size());

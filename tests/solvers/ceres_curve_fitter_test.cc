@@ -150,6 +150,34 @@ TEST(CeresCurveFitter, FreeEndsAreNotPinnedButStayWithinTolerance) {
   EXPECT_LE(MaxIndependentDistance(r.curve, noisy), 0.01);
 }
 
+// On given knots too few for the data, a heavy point is fitted closer than
+// with equal weights, and the parameters come back one per point.
+TEST(CeresCurveFitter, PointWeightsPullTheFitOnGivenKnotsTowardsHeavyPoints) {
+  FitRequest request;
+  for (int i = 0; i <= 200; ++i) {
+    const double x = 0.1 * i;
+    request.points.emplace_back(x, std::sin(x), 0.0);
+  }
+  request.knots = ClampedUniformKnots(6, 3);
+  const CeresCurveFitter fitter{CeresCurveFitterOptions()};
+  auto residual_at = [&](const FitResult& fit, int i) {
+    return DistancesToCurve(fit.curve, {request.points[i]})[0];
+  };
+  const FitResult plain = fitter.Fit(request);
+  ASSERT_TRUE(plain.usable) << plain.message;
+  ASSERT_EQ(plain.parameters.size(), request.points.size());
+  int worst = 0;
+  for (int i = 0; i <= 200; ++i) {
+    if (residual_at(plain, i) > residual_at(plain, worst)) worst = i;
+  }
+  ASSERT_GT(residual_at(plain, worst), 1e-3);
+  request.point_weights.assign(request.points.size(), 1.0);
+  request.point_weights[worst] = 1e4;
+  const FitResult weighted = fitter.Fit(request);
+  ASSERT_TRUE(weighted.usable) << weighted.message;
+  EXPECT_LT(residual_at(weighted, worst), 0.1 * residual_at(plain, worst));
+}
+
 TEST(CeresCurveFitter, TwoPointsGiveTheSegmentAndCoincidentPointsFail) {
   const Eigen::Vector3d a(1, 2, 3);
   const Eigen::Vector3d b(4, 6, 3);
