@@ -92,31 +92,21 @@ class OwnKnotsFitter : public CurveFitter {
   }
 };
 
+// Neither removal nor re-placement touches a fit such a fitter made.
 TEST(KnotRemoval, AFitterThatCannotFitOnGivenKnotsChangesNothing) {
   const FitResult dense = CeresCurveFitter(CeresCurveFitterOptions()).Fit(DenseRequest());
   ASSERT_TRUE(dense.usable) << dense.message;
   const PolylineDistanceField field(Wave());
   FitRequest accepted = DenseRequest();
   accepted.knots.clear();
-  const KnotRemovalOutcome same = RemoveKnotsInsideBand(
-      OwnKnotsFitter(), accepted, dense.curve, dense.parameters, field, kToleranceMm, 8, 0,
-      [](const BSplineCurve&) { return true; });
-  EXPECT_EQ(same.removed, 0);
-  EXPECT_EQ(same.trials, 0);
-  EXPECT_EQ(same.curve.knots, dense.curve.knots);
-}
-
-TEST(KnotRedistribution, AFitterThatCannotFitOnGivenKnotsChangesNothing) {
-  const FitResult dense = CeresCurveFitter(CeresCurveFitterOptions()).Fit(DenseRequest());
-  ASSERT_TRUE(dense.usable) << dense.message;
-  const PolylineDistanceField field(Wave());
-  FitRequest accepted = DenseRequest();
-  accepted.knots.clear();
-  const KnotRemovalOutcome same = RedistributeKnotsInsideBand(
-      OwnKnotsFitter(), accepted, dense.curve, dense.parameters, field, kToleranceMm, 8, 0,
-      [](const BSplineCurve&) { return true; });
-  EXPECT_EQ(same.removed, 0);
-  EXPECT_EQ(same.curve.knots, dense.curve.knots);
+  const auto any = [](const BSplineCurve&) { return true; };
+  for (const auto step : {&RemoveKnotsInsideBand, &RedistributeKnotsInsideBand}) {
+    const KnotRemovalOutcome same = step(OwnKnotsFitter(), accepted, dense.curve, dense.parameters,
+                                         field, kToleranceMm, 8, 0, any);
+    EXPECT_EQ(same.removed, 0);
+    EXPECT_EQ(same.trials, 0);
+    EXPECT_EQ(same.curve.knots, dense.curve.knots);
+  }
 }
 
 // A straight line with one narrow bump: uniform knots fine enough for the
