@@ -107,6 +107,9 @@ void AddCeresFitterRows(const std::string& prefix, Outer outer, std::vector<FitO
                     "each knot vector starts from the re-projected parameters"));
   t->push_back(Bool(SUB_FIELD(stop_rounds_at_tolerance),
                     "end a knot vector's rounds once every point is within the tolerance"));
+  t->push_back(Int(SUB_FIELD(given_knots_foot_point_rounds), Closed(0, 1000),
+                   "when > 0: foot-point rounds, without the stall stop, of a fit on given knots "
+                   "(knot removal and re-placement)"));
   AddControlPointFitRows(
       prefix + "fit.", [outer](auto& o) -> auto& { return outer(o).fit; }, t);
 }

@@ -42,6 +42,11 @@ CeresCurveFitterOptions DefaultSpanC2FitOptions() {
   // so far off that its re-projected parameters fold over) and keeps the
   // re-projected parameters between knot vectors while they stay ordered.
   o.initial_control_points_per_point = 0.03;
+  // Knot removal and re-placement judge a knot vector by one fit on it:
+  // with the stall stop its parameters end half converged and vectors that
+  // hold the band are rejected. Measured at 2 eps (sinumerik): moves per
+  // block flower 2.49 -> 2.60, cameo 2.22 -> 2.26, lhchips 2.89 -> 2.93.
+  o.given_knots_foot_point_rounds = 8;
   return o;
 }
 

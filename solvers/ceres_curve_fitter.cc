@@ -91,6 +91,7 @@ bool CeresCurveFitterOptions::IsValid(std::string* why) const {
     return fail("max_control_points < initial_control_points");
   }
   if (max_rounds < 1) return fail("max_rounds < 1");
+  if (given_knots_foot_point_rounds < 0) return fail("given_knots_foot_point_rounds < 0");
   if (!(initial_control_points_per_point >= 0.0 && initial_control_points_per_point <= 1.0)) {
     return fail("initial_control_points_per_point must be in [0, 1]");
   }
@@ -152,6 +153,10 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     input.knots = request.knots;
     if (request.parameters.size() == input.points.size()) input.parameters = request.parameters;
     input.point_weights = request.point_weights;
+    if (options_.given_knots_foot_point_rounds > 0) {
+      fit_options.foot_point_rounds = options_.given_knots_foot_point_rounds;
+      fit_options.min_round_improvement = 0.0;
+    }
     const ControlPointFitOutput fit = FitControlPoints(fit_options, input);
     result.iterations = 1;
     result.curve = fit.curve;

@@ -55,6 +55,12 @@ struct CeresCurveFitterOptions {
   // within the request's tolerance (fit.target_residual_mm = tolerance): the
   // knot vector is accepted then whatever further rounds would do.
   bool stop_rounds_at_tolerance = true;
+  // When > 0: the foot-point rounds of a fit on the caller's knots (knot
+  // removal and re-placement try these), run without the stall stop of
+  // fit.min_round_improvement. Such a fit is the verdict on a knot vector,
+  // and parameters that have not converged reject vectors that would hold
+  // the band. 0: the fit options as they are.
+  int given_knots_foot_point_rounds = 0;
 
   bool IsValid(std::string* why) const;
 };

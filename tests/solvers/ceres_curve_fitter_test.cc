@@ -178,6 +178,41 @@ TEST(CeresCurveFitter, PointWeightsPullTheFitOnGivenKnotsTowardsHeavyPoints) {
   EXPECT_LT(residual_at(weighted, worst), 0.1 * residual_at(plain, worst));
 }
 
+// A fit on the caller's knots is the verdict on that knot vector (knot
+// removal tries them): its foot-point rounds must not end at the stall stop
+// while the parameters are still far from converged. Points bunched
+// towards one end make chord-length parameters a poor start.
+TEST(CeresCurveFitter, GivenKnotsFootPointRoundsRunPastTheStallStop) {
+  FitRequest request;
+  for (int i = 0; i <= 300; ++i) {
+    const double t = std::pow(i / 300.0, 2.0);
+    request.points.emplace_back(20.0 * t, 3.0 * std::sin(2.0 * M_PI * t), 0.0);
+  }
+  request.tolerance_mm = 1e-6;  // never on target: the rounds run out
+  request.knots = ClampedUniformKnots(10, 3);
+  CeresCurveFitterOptions stalled;
+  stalled.fit.foot_point_rounds = 8;
+  stalled.fit.min_round_improvement = 0.5;
+  CeresCurveFitterOptions converged = stalled;
+  converged.given_knots_foot_point_rounds = 8;
+  const FitResult a = CeresCurveFitter(stalled).Fit(request);
+  const FitResult b = CeresCurveFitter(converged).Fit(request);
+  ASSERT_TRUE(a.usable) << a.message;
+  ASSERT_TRUE(b.usable) << b.message;
+  const double da = MaxIndependentDistance(a.curve, request.points);
+  const double db = MaxIndependentDistance(b.curve, request.points);
+  EXPECT_LT(db, 0.8 * da) << "stall-stopped " << da << " mm, converged " << db << " mm";
+  // Only fits on given knots: the adaptive rounds keep the stall stop.
+  FitRequest adaptive = request;
+  adaptive.knots.clear();
+  adaptive.tolerance_mm = 0.05;
+  const FitResult c = CeresCurveFitter(stalled).Fit(adaptive);
+  const FitResult d = CeresCurveFitter(converged).Fit(adaptive);
+  ASSERT_TRUE(c.usable && d.usable);
+  EXPECT_EQ(c.curve.knots, d.curve.knots);
+  EXPECT_EQ(c.curve.control_points, d.curve.control_points);
+}
+
 TEST(CeresCurveFitter, TwoPointsGiveTheSegmentAndCoincidentPointsFail) {
   const Eigen::Vector3d a(1, 2, 3);
   const Eigen::Vector3d b(4, 6, 3);
