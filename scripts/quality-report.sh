@@ -16,6 +16,6 @@ D=data/gcode
   $D/linuxcnc_lhchips_ballnose_finish.ngc $D/gsender_insole_surface_finish.gcode \
   $D/camotics_flower_mold_raster_inch.nc $D/camotics_cameo_relief_raster.nc \
   $D/linuxcnc_stellabee_raster_finish_inch.ngc $D/camotics_tiger_relief_raster.nc \
-  $D/gsender_mb31_relief_raster.nc butterfly
+  $D/gsender_mb31_relief_raster.nc butterfly butterfly@10.25
 rm -rf results/quality/work
 echo "wrote results/quality/quality.md"

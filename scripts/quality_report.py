@@ -13,7 +13,8 @@ evaluation on both sides), control points and fit time.
 usage: quality_report.py TPFIT_BINARY OUT_DIR FILE...
 A FILE named "butterfly" is generated: Fay's butterfly curve (6 mm scale),
 written as G01 chords whose sagitta is 0.005 mm (a CAM chordal tolerance),
-2,000 points or so.
+1,973 points. "butterfly@S" is the same curve at scale S mm: at 10.25 it has
+2,575 points, the size of the issue's 2,578-point butterfly.
 Writes OUT_DIR/quality.md and OUT_DIR/quality.csv. Standard library only."""
 import csv, json, math, os, re, subprocess, sys, time
 
@@ -105,9 +106,11 @@ def main():
     os.makedirs(out_dir, exist_ok=True)
     rows = []
     for i, path in enumerate(files):
-        if path == "butterfly":
-            path = os.path.join(out_dir, "butterfly.nc")
-            write_butterfly(path)
+        if path == "butterfly" or path.startswith("butterfly@"):
+            scale = float(path.split("@")[1]) if "@" in path else 6.0
+            stem = "butterfly" if scale == 6.0 else "butterfly_%gmm" % scale
+            path = os.path.join(out_dir, stem + ".nc")
+            write_butterfly(path, scale=scale)
         name = os.path.splitext(os.path.basename(path))[0]
         eps = estimate_eps(binary, path)
         tolerances = [("0.01", 0.01), ("2eps", max(0.01, 2 * eps))]
