@@ -193,39 +193,95 @@ std::vector<double> StartParameters(const FitRequest& request, const BSplineCurv
                                                     : OrderedFeet(request.points, c);
 }
 
+// Adds to `trial` the midpoint of every pair of consecutive points whose
+// parameters `u` bracket part of an `outside` interval of the curve. The
+// points include every polyline vertex, so such a midpoint lies on the
+// polyline. Its parameter is the pair's mean, its weight the pair's;
+// `added` (parallel to trial->points) marks it. False when nothing was
+// added.
+bool SampleWhereOutside(const std::vector<std::pair<double, double>>& outside,
+                        const std::vector<double>& u, FitRequest* trial,
+                        std::vector<char>* added) {
+  const std::size_t n = trial->points.size();
+  if (outside.empty() || n < 2 || !std::is_sorted(u.begin(), u.end())) return false;
+  const bool weighted = trial->point_weights.size() == n;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> parameters, weights;
+  std::vector<char> marks;
+  for (std::size_t i = 0; i < n; ++i) {
+    points.push_back(trial->points[i]);
+    parameters.push_back(u[i]);
+    marks.push_back((*added)[i]);
+    if (weighted) weights.push_back(trial->point_weights[i]);
+    if (i + 1 == n || !(u[i + 1] > u[i])) continue;
+    const bool hit = std::any_of(outside.begin(), outside.end(), [&](const auto& iv) {
+      return iv.first <= u[i + 1] && iv.second >= u[i];
+    });
+    if (!hit) continue;
+    points.push_back(0.5 * (trial->points[i] + trial->points[i + 1]));
+    parameters.push_back(0.5 * (u[i] + u[i + 1]));
+    marks.push_back(1);
+    if (weighted) weights.push_back(0.5 * (trial->point_weights[i] + trial->point_weights[i + 1]));
+  }
+  if (points.size() == n) return false;
+  trial->points = std::move(points);
+  trial->parameters = std::move(parameters);
+  trial->point_weights = std::move(weights);
+  *added = std::move(marks);
+  return true;
+}
+
 // `request` re-fitted on `knots`: the fit when it is inside the band both
-// ways and acceptable. A least-squares fit spends the band unevenly (a few
-// points far out, most well inside); a fit that misses by less than half
-// the tolerance again is re-weighted towards the minimax fit (Lawson: each
-// point's weight times its residual, normalized) and tried again, at most
-// `minimax_rounds` times.
+// ways and acceptable, with the parameters of request.points. A
+// least-squares fit spends the band unevenly (a few points far out, most
+// well inside); a fit that misses by less than half the tolerance again is
+// re-weighted towards the minimax fit (Lawson: each point's weight times
+// its residual, normalized) and tried again. A fit whose points are inside
+// but whose curve leaves the band between them is fitted again with the
+// polyline sampled there, as FitInsideBand samples the first fit.
 std::optional<FitResult> FitOnKnotsInsideBand(
     const CurveFitter& fitter, const FitRequest& request, std::vector<double> knots,
     const std::vector<double>& parameters, const PolylineDistanceField& field,
-    double tolerance_mm, int minimax_rounds,
+    double tolerance_mm, const KnotRefitOptions& refit,
     const std::function<bool(const BSplineCurve&)>& acceptable) {
   constexpr double kReach = 1.5;  // x tolerance: a miss the re-weighting may close
   FitRequest trial = request;
   trial.knots = std::move(knots);
   trial.parameters = parameters;
-  const std::size_t n = request.points.size();
-  for (int round = 0;; ++round) {
+  std::vector<char> added(request.points.size(), 0);
+  int rounds = 0, samplings = 0;
+  for (;;) {
     FitResult fit = fitter.Fit(trial);
     std::string why;
     if (!fit.usable || fit.curve.degree != 3 || !fit.curve.IsValid(&why)) return std::nullopt;
+    const std::size_t n = trial.points.size();
     const BandDeviation band = MeasureBand(fit.curve, field, tolerance_mm);
     if (band.Within(tolerance_mm)) {
-      if (acceptable(fit.curve)) return fit;
-      return std::nullopt;
+      if (!acceptable(fit.curve)) return std::nullopt;
+      if (fit.parameters.size() == n && n != request.points.size()) {
+        std::vector<double> own;
+        for (std::size_t i = 0; i < n; ++i) {
+          if (!added[i]) own.push_back(fit.parameters[i]);
+        }
+        fit.parameters = std::move(own);
+      }
+      return fit;
     }
-    if (round >= minimax_rounds || fit.parameters.size() != n ||
+    if (fit.parameters.size() != n) return std::nullopt;
+    if (band.points_mm <= tolerance_mm && samplings < refit.path_samplings &&
+        SampleWhereOutside(band.outside, fit.parameters, &trial, &added)) {
+      ++samplings;
+      continue;
+    }
+    if (rounds >= refit.minimax_rounds ||
         !(std::max(band.points_mm, band.path_mm) <= kReach * tolerance_mm)) {
       return std::nullopt;
     }
+    ++rounds;
     if (trial.point_weights.size() != n) trial.point_weights.assign(n, 1.0);
     double sum = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const double r = (fit.curve.Evaluate(fit.parameters[i]) - request.points[i]).norm();
+      const double r = (fit.curve.Evaluate(fit.parameters[i]) - trial.points[i]).norm();
       trial.point_weights[i] *= std::max(r, 0.01 * tolerance_mm);
       sum += trial.point_weights[i];
     }
@@ -276,7 +332,7 @@ std::vector<double> KnotDensity(const BSplineCurve& c, const std::vector<double>
 KnotRemovalOutcome RedistributeKnotsInsideBand(
     const CurveFitter& fitter, const FitRequest& request, const BSplineCurve& accepted,
     const std::vector<double>& parameters, const PolylineDistanceField& field,
-    double tolerance_mm, int max_trials, int minimax_rounds,
+    double tolerance_mm, int max_trials, const KnotRefitOptions& refit,
     const std::function<bool(const BSplineCurve&)>& acceptable) {
   KnotRemovalOutcome out;
   out.curve = accepted;
@@ -291,7 +347,7 @@ KnotRemovalOutcome RedistributeKnotsInsideBand(
     ++out.trials;
     std::optional<FitResult> fit =
         FitOnKnotsInsideBand(fitter, request, EquidistributedCubicKnots(breakpoints, density, m),
-                             start, field, tolerance_mm, minimax_rounds, acceptable);
+                             start, field, tolerance_mm, refit, acceptable);
     if (fit && fit->curve.NumControlPoints() < out.curve.NumControlPoints()) {
       out.curve = std::move(fit->curve);
       out.parameters = std::move(fit->parameters);
@@ -308,7 +364,7 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
                                          const BSplineCurve& accepted,
                                          const std::vector<double>& accepted_parameters,
                                          const PolylineDistanceField& field, double tolerance_mm,
-                                         int max_trials, int minimax_rounds,
+                                         int max_trials, const KnotRefitOptions& refit,
                                          const std::function<bool(const BSplineCurve&)>& acceptable) {
   KnotRemovalOutcome out;
   out.curve = accepted;
@@ -334,8 +390,8 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
     }
     ++out.trials;
     std::optional<FitResult> fit =
-        FitOnKnotsInsideBand(fitter, request, knots, parameters, field, tolerance_mm,
-                             minimax_rounds, acceptable);
+        FitOnKnotsInsideBand(fitter, request, knots, parameters, field, tolerance_mm, refit,
+                             acceptable);
     if (fit) {
       out.curve = std::move(fit->curve);
       out.parameters = std::move(fit->parameters);

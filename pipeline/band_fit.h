@@ -94,6 +94,16 @@ BandFitOutcome FitInsideBand(const CurveFitter& fitter, const std::vector<Eigen:
                              const std::optional<Eigen::Vector3d>& start_tangent,
                              const std::optional<Eigen::Vector3d>& end_tangent);
 
+// How a knot re-fit of removal and re-placement may still get inside.
+struct KnotRefitOptions {
+  // Lawson re-weightings towards the minimax fit of a re-fit that misses the
+  // band by less than half the tolerance again (count, 0 = least squares).
+  int minimax_rounds = 2;
+  // Re-fits with the polyline sampled more where the points are inside but
+  // the curve between them is not (count, 0 = none).
+  int path_samplings = 2;
+};
+
 // Knot removal where the band allows: the adaptive fit inserts knots until
 // every point is within the tolerance, one per offending span a round, and
 // so ends with more than the band needs. Batches of the interior knots whose
@@ -103,7 +113,8 @@ BandFitOutcome FitInsideBand(const CurveFitter& fitter, const std::vector<Eigen:
 // when the re-fit is inside the band both ways and `acceptable`, and halved
 // otherwise, for at most `max_trials` re-fits; a re-fit that misses by less
 // than half the tolerance again is re-weighted towards the minimax fit
-// (Lawson) up to `minimax_rounds` times first. `fitter` must fit on given
+// (Lawson), and one whose curve leaves the band between inside points is
+// sampled more there, as `refit` allows. `fitter` must fit on given
 // knots (CurveFitter::FitsOnGivenKnots); `request` is the accepted fit's and
 // `parameters` its final u_i of request.points: each re-fit starts from
 // them (the points' nearest feet would jump between the branches of a
@@ -118,7 +129,7 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
                                          const BSplineCurve& accepted,
                                          const std::vector<double>& parameters,
                                          const PolylineDistanceField& field, double tolerance_mm,
-                                         int max_trials, int minimax_rounds,
+                                         int max_trials, const KnotRefitOptions& refit,
                                          const std::function<bool(const BSplineCurve&)>& acceptable);
 
 // Knot redistribution where the band allows: the adaptive fit's knots sit
@@ -133,7 +144,7 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
 KnotRemovalOutcome RedistributeKnotsInsideBand(
     const CurveFitter& fitter, const FitRequest& request, const BSplineCurve& accepted,
     const std::vector<double>& parameters, const PolylineDistanceField& field,
-    double tolerance_mm, int max_trials, int minimax_rounds,
+    double tolerance_mm, int max_trials, const KnotRefitOptions& refit,
     const std::function<bool(const BSplineCurve&)>& acceptable);
 
 }  // namespace tpfit

@@ -77,10 +77,11 @@ bool SpanMethodOptions::IsValid(std::string* why) const {
                                      "span.max_curvature_ratio > 0";
     return false;
   }
-  if (knot_removal_trials < 0 || knot_redistribution_trials < 0 || minimax_rounds < 0) {
+  if (knot_removal_trials < 0 || knot_redistribution_trials < 0 || minimax_rounds < 0 ||
+      knot_refit_path_samplings < 0) {
     if (why != nullptr) {
-      *why = "span.knot_removal_trials, span.knot_redistribution_trials and "
-             "span.minimax_rounds must be >= 0";
+      *why = "span.knot_removal_trials, span.knot_redistribution_trials, span.minimax_rounds "
+             "and span.knot_refit_path_samplings must be >= 0";
     }
     return false;
   }

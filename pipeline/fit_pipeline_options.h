@@ -97,6 +97,12 @@ struct SpanMethodOptions {
   // insole 2.08 -> 2.24, flower 2.33 -> 2.49, butterfly (0.01 mm) 524 -> 458
   // control points, for 10-20 % more fit time; 3 or 4 did no better.
   int minimax_rounds = 2;
+  // Re-fits of a knot re-placement or removal whose points are inside the
+  // band but whose curve leaves it between them, with the polyline sampled
+  // more there (count, 0 = none). 2: at 2 eps, moves per sinumerik block
+  // insole 2.24 -> 2.28, cameo 2.26 -> 2.29; the 2,575-point butterfly at
+  // 0.01 mm 548 -> 497 control points; fit time at 0.001 mm +20 %.
+  int knot_refit_path_samplings = 2;
   // The C2 fitter of whole spans: similarity-invariant energy scaling
   // (solvers/energy_weight_scaling.h) and a cap sized for long spans.
   CeresCurveFitterOptions c2_fit = DefaultSpanC2FitOptions();

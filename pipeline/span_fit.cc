@@ -115,15 +115,18 @@ struct RangeFitter {
     const double k = SampledMaxCurvature(fit.curve);
     if (k <= ceiling) {
       const auto gentle = [&](const BSplineCurve& c) { return SampledMaxCurvature(c) <= ceiling; };
+      KnotRefitOptions refit;
+      refit.minimax_rounds = options.span.minimax_rounds;
+      refit.path_samplings = options.span.knot_refit_path_samplings;
       const KnotRemovalOutcome placed =
           RedistributeKnotsInsideBand(fitter, fit.request, fit.curve, fit.parameters, field,
                                       tolerance,
                                       options.span.knot_redistribution_trials,
-                                      options.span.minimax_rounds, gentle);
+                                      refit, gentle);
       const KnotRemovalOutcome fewer =
           RemoveKnotsInsideBand(fitter, fit.request, placed.curve, placed.parameters, field,
                                 tolerance,
-                                options.span.knot_removal_trials, options.span.minimax_rounds,
+                                options.span.knot_removal_trials, refit,
                                 gentle);
       out->stats.knots_removed += placed.removed + fewer.removed;
       return fewer.curve;

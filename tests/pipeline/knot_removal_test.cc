@@ -39,6 +39,13 @@ FitRequest DenseRequest() {
   return r;
 }
 
+KnotRefitOptions Refit(int minimax_rounds, int path_samplings = 0) {
+  KnotRefitOptions o;
+  o.minimax_rounds = minimax_rounds;
+  o.path_samplings = path_samplings;
+  return o;
+}
+
 void ExpectInsideBothWays(const BSplineCurve& c, const std::vector<Eigen::Vector3d>& points) {
   for (double d : DistancesToCurve(c, points)) EXPECT_LE(d, kToleranceMm);
   const PolylineDistanceField field(points);
@@ -59,7 +66,7 @@ TEST(KnotRemoval, RemovesKnotsTheBandDoesNotNeedAndStaysInside) {
   FitRequest accepted = request;
   accepted.knots.clear();  // removal supplies its own
   const KnotRemovalOutcome fewer = RemoveKnotsInsideBand(
-      fitter, accepted, dense.curve, dense.parameters, field, kToleranceMm, 8, 0,
+      fitter, accepted, dense.curve, dense.parameters, field, kToleranceMm, 8, Refit(0),
       [](const BSplineCurve&) { return true; });
   EXPECT_GT(fewer.removed, 60);
   EXPECT_EQ(fewer.curve.NumControlPoints(), 120 - fewer.removed);
@@ -76,7 +83,7 @@ TEST(KnotRemoval, AnAcceptabilityVetoKeepsEveryKnot) {
   FitRequest accepted = request;
   accepted.knots.clear();
   const KnotRemovalOutcome kept = RemoveKnotsInsideBand(
-      fitter, accepted, dense.curve, dense.parameters, field, kToleranceMm, 8, 0,
+      fitter, accepted, dense.curve, dense.parameters, field, kToleranceMm, 8, Refit(0),
       [](const BSplineCurve&) { return false; });
   EXPECT_EQ(kept.removed, 0);
   EXPECT_EQ(kept.curve.knots, dense.curve.knots);
@@ -102,7 +109,7 @@ TEST(KnotRemoval, AFitterThatCannotFitOnGivenKnotsChangesNothing) {
   const auto any = [](const BSplineCurve&) { return true; };
   for (const auto step : {&RemoveKnotsInsideBand, &RedistributeKnotsInsideBand}) {
     const KnotRemovalOutcome same = step(OwnKnotsFitter(), accepted, dense.curve, dense.parameters,
-                                         field, kToleranceMm, 8, 0, any);
+                                         field, kToleranceMm, 8, Refit(0), any);
     EXPECT_EQ(same.removed, 0);
     EXPECT_EQ(same.trials, 0);
     EXPECT_EQ(same.curve.knots, dense.curve.knots);
@@ -135,7 +142,7 @@ TEST(KnotRedistribution, PlacesKnotsWhereTheCurveNeedsThemAndStaysInside) {
   request.knots.clear();
   const auto any = [](const BSplineCurve&) { return true; };
   const KnotRemovalOutcome placed = RedistributeKnotsInsideBand(
-      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, 0, any);
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, Refit(0), any);
   EXPECT_LE(placed.trials, 10);
   EXPECT_EQ(placed.curve.NumControlPoints(), 150 - placed.removed);
   EXPECT_LT(placed.curve.NumControlPoints(), 30);
@@ -150,7 +157,7 @@ TEST(KnotRedistribution, PlacesKnotsWhereTheCurveNeedsThemAndStaysInside) {
   EXPECT_LE(2 * outside, interior);
 
   const KnotRemovalOutcome removed = RemoveKnotsInsideBand(
-      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, 0, any);
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, Refit(0), any);
   EXPECT_GT(placed.removed, removed.removed);
 }
 
@@ -169,11 +176,62 @@ TEST(KnotRedistribution, MinimaxReweightingHoldsTheBandWithFewerControlPoints) {
   request.knots.clear();
   const auto any = [](const BSplineCurve&) { return true; };
   const KnotRemovalOutcome plain = RedistributeKnotsInsideBand(
-      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, 0, any);
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, Refit(0), any);
   const KnotRemovalOutcome minimax = RedistributeKnotsInsideBand(
-      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, 2, any);
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 10, Refit(2), any);
   EXPECT_LT(minimax.curve.NumControlPoints(), plain.curve.NumControlPoints());
   ExpectInsideBothWays(minimax.curve, request.points);
+}
+
+// Points inside the band do not make a curve inside it: where the polyline
+// has long segments, a re-fit on fewer knots may bulge between the points.
+// Sampling the polyline there, as the first fit did, keeps re-fits that the
+// points alone reject; the result stays inside both ways.
+// Half an ellipse (20 x 3 mm) in chords whose sagitta is half the
+// tolerance, as a CAM system writes it: long chords where it is flat,
+// short ones at its ends.
+std::vector<Eigen::Vector3d> CamSampledEllipse() {
+  const auto at = [](double t) { return Eigen::Vector3d(20.0 * std::cos(t), 3.0 * std::sin(t), 0.0); };
+  const auto sagitta = [&](double t0, double t1) {
+    const Eigen::Vector3d a = at(t0), b = at(t1), m = at(0.5 * (t0 + t1));
+    return (m - a).cross(b - a).norm() / (b - a).norm();
+  };
+  std::vector<Eigen::Vector3d> p = {at(0.0)};
+  for (double t = 0.0; t < M_PI;) {
+    double lo = 1e-6, hi = 0.5;
+    for (int k = 0; k < 50; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (sagitta(t, std::min(M_PI, t + mid)) > 0.5 * kToleranceMm ? hi : lo) = mid;
+    }
+    t = std::min(M_PI, t + lo);
+    p.push_back(at(t));
+  }
+  return p;
+}
+
+TEST(KnotRemoval, SamplingWhereTheCurveLeavesBetweenPointsSavesKnots) {
+  const CeresCurveFitter fitter{CeresCurveFitterOptions()};
+  const std::vector<Eigen::Vector3d> points = CamSampledEllipse();
+  const PolylineDistanceField field(points);
+  const BandFitOutcome first =
+      FitInsideBand(fitter, points, field, kToleranceMm, BandOptions(), std::nullopt, std::nullopt);
+  ASSERT_TRUE(first.accepted);
+  ExpectInsideBothWays(first.curve, points);
+  FitRequest request = first.request;
+  request.knots.clear();
+  const auto any = [](const BSplineCurve&) { return true; };
+  const KnotRemovalOutcome points_only = RemoveKnotsInsideBand(
+      fitter, request, first.curve, first.parameters, field, kToleranceMm, 8, Refit(0, 0), any);
+  const KnotRemovalOutcome sampled = RemoveKnotsInsideBand(
+      fitter, request, first.curve, first.parameters, field, kToleranceMm, 8, Refit(0, 2), any);
+  EXPECT_LT(sampled.curve.NumControlPoints(), points_only.curve.NumControlPoints());
+  ExpectInsideBothWays(sampled.curve, points);
+  // The parameters returned are of the request's points, not the samples.
+  ASSERT_EQ(sampled.parameters.size(), request.points.size());
+  for (std::size_t i = 0; i < request.points.size(); ++i) {
+    EXPECT_LE((sampled.curve.Evaluate(sampled.parameters[i]) - request.points[i]).norm(),
+              kToleranceMm);
+  }
 }
 
 // A figure eight sampled unevenly crosses itself (the points' nearest feet
@@ -198,7 +256,7 @@ TEST(KnotRemoval, KeepsACurveThatCrossesItselfInsideAndReturnsItsParameters) {
   const PolylineDistanceField field(eight);
   request.knots.clear();
   const KnotRemovalOutcome fewer = RemoveKnotsInsideBand(
-      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 8, 0,
+      fitter, request, dense.curve, dense.parameters, field, kToleranceMm, 8, Refit(0),
       [](const BSplineCurve&) { return true; });
   EXPECT_GT(fewer.removed, 60);
   ASSERT_EQ(fewer.parameters.size(), eight.size());
