@@ -100,8 +100,9 @@ struct SpanMethodOptions {
   // Re-fits of a knot re-placement or removal whose points are inside the
   // band but whose curve leaves it between them, with the polyline sampled
   // more there (count, 0 = none). 2: at 2 eps, moves per sinumerik block
-  // insole 2.24 -> 2.28, cameo 2.26 -> 2.29; the 2,575-point butterfly at
-  // 0.01 mm 548 -> 497 control points; fit time at 0.001 mm +20 %.
+  // insole 2.24 -> 2.28, cameo 2.26 -> 2.29, mb31 4.32 -> 4.46; at 0.01 mm
+  // the butterflies 464 -> 419 and 548 -> 464 control points; fit time at
+  // 0.001 mm about +20 % (tiger 35 -> 43 s).
   int knot_refit_path_samplings = 2;
   // The C2 fitter of whole spans: similarity-invariant energy scaling
   // (solvers/energy_weight_scaling.h) and a cap sized for long spans.
