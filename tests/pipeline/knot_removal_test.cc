@@ -29,15 +29,17 @@ std::vector<Eigen::Vector3d> Wave() {
   return p;
 }
 
-// The wave fitted on a deliberately dense uniform knot vector: inside the
-// band, with far more control points than it needs.
-FitRequest DenseRequest() {
+// `points` on a deliberately dense uniform knot vector: the fit is inside
+// the band, with far more control points than it needs.
+FitRequest DenseRequest(std::vector<Eigen::Vector3d> points, int num_control_points) {
   FitRequest r;
-  r.points = Wave();
+  r.points = std::move(points);
   r.tolerance_mm = kToleranceMm;
-  r.knots = ClampedUniformKnots(120, 3);
+  r.knots = ClampedUniformKnots(num_control_points, 3);
   return r;
 }
+
+FitRequest DenseRequest() { return DenseRequest(Wave(), 120); }
 
 KnotRefitOptions Refit(int minimax_rounds, int path_samplings = 0) {
   KnotRefitOptions o;
@@ -130,10 +132,7 @@ std::vector<Eigen::Vector3d> BumpedLine() {
 
 TEST(KnotRedistribution, PlacesKnotsWhereTheCurveNeedsThemAndStaysInside) {
   const CeresCurveFitter fitter{CeresCurveFitterOptions()};
-  FitRequest request;
-  request.points = BumpedLine();
-  request.tolerance_mm = kToleranceMm;
-  request.knots = ClampedUniformKnots(150, 3);
+  FitRequest request = DenseRequest(BumpedLine(), 150);
   const FitResult dense = fitter.Fit(request);
   ASSERT_TRUE(dense.usable) << dense.message;
   ExpectInsideBothWays(dense.curve, request.points);
@@ -166,10 +165,7 @@ TEST(KnotRedistribution, PlacesKnotsWhereTheCurveNeedsThemAndStaysInside) {
 // than plain least squares, still inside both ways.
 TEST(KnotRedistribution, MinimaxReweightingHoldsTheBandWithFewerControlPoints) {
   const CeresCurveFitter fitter{CeresCurveFitterOptions()};
-  FitRequest request;
-  request.points = BumpedLine();
-  request.tolerance_mm = kToleranceMm;
-  request.knots = ClampedUniformKnots(150, 3);
+  FitRequest request = DenseRequest(BumpedLine(), 150);
   const FitResult dense = fitter.Fit(request);
   ASSERT_TRUE(dense.usable) << dense.message;
   const PolylineDistanceField field(request.points);
