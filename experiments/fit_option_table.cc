@@ -296,6 +296,9 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
   t->push_back(Double(KEY_FIELD(span.max_curvature_ratio), Closed(1e-3, 1e6),
                       "span method: reject a span fit sharper than this x its points' curvature "
                       "(plus the band's own 8 d / h^2)"));
+  t->push_back(Double(KEY_FIELD(span.corner_zone_segments), Closed(0, 1e3),
+                      "span method: near a corner, within this many of its segment lengths, a "
+                      "span fit may turn as sharply as the input's corner"));
   AddCeresFitterRows(
       "span.c2_fit.", [](auto& o) -> auto& { return o.span.c2_fit; }, t);
 }

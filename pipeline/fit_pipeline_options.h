@@ -77,6 +77,12 @@ struct SpanMethodOptions {
   // 2.28) and a third more of the insole (1.65 -> 1.88 moves per block),
   // while the kinks it exists for run at 10-100x the points' curvature.
   double max_curvature_ratio = 3.0;
+  // Near a span end at a corner, within this many of the corner's segment
+  // lengths of it, the curve may turn as sharply as the input does at the
+  // corner (its discrete curvature there), not only the ceiling above: the
+  // points inside the span cannot see the corner, and a free end bends
+  // into it (count of segment lengths, 0 = no allowance).
+  double corner_zone_segments = 1.0;
   // A span (or half) whose every point lies within the band of the chord
   // between its ends is written as that one straight move: a cubic would
   // cost its control points in blocks for the same straight path.

@@ -33,19 +33,56 @@ double PolylineCurvature(const std::vector<Eigen::Vector3d>& p) {
   return chord > 0.0 ? std::max(k, 1.0 / chord) : k;
 }
 
-// Largest curvature of a cubic, sampled per knot span.
-double SampledMaxCurvature(const BSplineCurve& c) {
+// The discrete curvature of the polyline at vertex i of p (the estimator
+// above); 0 at an end, which has no turn.
+double VertexCurvature(const std::vector<Eigen::Vector3d>& p, std::size_t i) {
+  if (i == 0 || i + 1 >= p.size()) return 0.0;
+  const Eigen::Vector3d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
+  const double base = (p[i + 1] - p[i - 1]).norm();
+  if (!(a.norm() > 0.0) || !(b.norm() > 0.0) || !(base > 0.0)) return 0.0;
+  return 2.0 * a.cross(b).norm() / (a.norm() * b.norm()) / base;
+}
+
+// How sharp a span's curve may turn: `inside` everywhere, and near a corner
+// end (within `radius_mm` of it) as sharp as the input turns at that corner.
+struct CurvatureCeiling {
+  double inside = 0.0;
+  struct Corner {
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();
+    double radius_mm = 0.0;
+    double ceiling = 0.0;
+  };
+  std::vector<Corner> corners;
+
+  double At(const Eigen::Vector3d& x) const {
+    double k = inside;
+    for (const Corner& c : corners) {
+      if ((x - c.at).norm() <= c.radius_mm) k = std::max(k, c.ceiling);
+    }
+    return k;
+  }
+};
+
+// The largest curvature of a cubic above its ceiling, sampled per knot span:
+// `*excess` the worst ratio curvature / ceiling, `*k_max` that curvature.
+void SampledCurvatureExcess(const BSplineCurve& c, const CurvatureCeiling& ceiling,
+                            double* excess, double* k_max) {
   constexpr int kPerSpan = 8;
   const std::vector<double> b = c.Breakpoints();
-  double k = 0.0;
+  *excess = 0.0;
+  *k_max = 0.0;
   Eigen::Vector3d d[3];
   for (std::size_t s = 0; s + 1 < b.size(); ++s) {
     for (int j = 0; j <= kPerSpan; ++j) {
       c.EvaluateDerivatives(b[s] + (b[s + 1] - b[s]) * j / kPerSpan, 2, d);
-      k = std::max(k, Curvature(d[1], d[2]));
+      const double k = Curvature(d[1], d[2]);
+      const double ratio = k / ceiling.At(d[0]);
+      if (!(ratio <= *excess)) {
+        *excess = ratio;
+        *k_max = k;
+      }
     }
   }
-  return k;
 }
 
 // True when every point of [a, b] lies within `tolerance_mm` of the chord
@@ -107,14 +144,30 @@ struct RangeFitter {
     // turns sharper than the G01 points themselves is no gain. A curve that
     // leaves a chord of length h by the tolerance d turns at about 8 d / h^2:
     // that much is always allowed (h the median segment), so staying in the
-    // band never counts as sharp.
+    // band never counts as sharp. Near a corner the input itself turns by
+    // the corner's angle: a free end (no tangent imposed) may turn as
+    // sharply there, within the corner's segment, and the path is no
+    // sharper than the input's. An imposed tangent that hooks is wrong.
     const double median = MedianSegmentLength(points);
     const double band_curvature = median > 0.0 ? 8.0 * tolerance / (median * median) : 0.0;
-    const double ceiling =
-        options.span.max_curvature_ratio * PolylineCurvature(points) + band_curvature;
-    const double k = SampledMaxCurvature(fit.curve);
-    if (k <= ceiling) {
-      const auto gentle = [&](const BSplineCurve& c) { return SampledMaxCurvature(c) <= ceiling; };
+    CurvatureCeiling ceiling;
+    ceiling.inside = options.span.max_curvature_ratio * PolylineCurvature(points) + band_curvature;
+    const std::vector<Eigen::Vector3d>& all = plan.pre.reduced_points;
+    const double zone = options.span.corner_zone_segments;
+    if (a == span_first && !start_tangent && zone > 0.0) {
+      ceiling.corners.push_back({all[a], zone * (all[a + 1] - all[a]).norm(), VertexCurvature(all, a)});
+    }
+    if (b == span_last && !end_tangent && zone > 0.0) {
+      ceiling.corners.push_back({all[b], zone * (all[b] - all[b - 1]).norm(), VertexCurvature(all, b)});
+    }
+    double excess = 0.0, k = 0.0;
+    SampledCurvatureExcess(fit.curve, ceiling, &excess, &k);
+    if (excess <= 1.0) {
+      const auto gentle = [&](const BSplineCurve& c) {
+        double e = 0.0, kc = 0.0;
+        SampledCurvatureExcess(c, ceiling, &e, &kc);
+        return e <= 1.0;
+      };
       KnotRefitOptions refit;
       refit.minimax_rounds = options.span.minimax_rounds;
       refit.path_samplings = options.span.knot_refit_path_samplings;
@@ -131,8 +184,8 @@ struct RangeFitter {
       out->stats.knots_removed += placed.removed + fewer.removed;
       return fewer.curve;
     }
-    *why = "max curvature " + std::to_string(k) + " 1/mm above the points' " +
-           std::to_string(ceiling);
+    *why = "max curvature " + std::to_string(k) + " 1/mm, " + std::to_string(excess) +
+           " x the points' ceiling there";
     ++out->stats.span_rejected_curvature;
     return std::nullopt;
   }

@@ -2,8 +2,10 @@
 // with far fewer control points than points, inside the band both ways; the
 // paper method stays selectable and keeps its subsections.
 
+#include <glog/logging.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -14,6 +16,12 @@
 
 namespace tpfit {
 namespace {
+
+double PointLineDistanceForTest(const Eigen::Vector3d& m, const Eigen::Vector3d& a,
+                                const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  return ab.norm() > 0.0 ? (m - a).cross(ab).norm() / ab.norm() : 0.0;
+}
 
 // A helix written as G01 chords with a CAM chordal error of about 0.005 mm,
 // plus 0.001 mm of noise.
@@ -118,6 +126,104 @@ TEST(SpanMethod, ARowWithinTheBandOfItsChordIsOneStraightMove) {
   off.span.straight_lines = false;
   const auto fitter = MakeFitter(off.fitter, off.C2FitOptions());
   EXPECT_EQ(FitRun(quiet, off, *fitter).stats.line_subsections, 0u);
+}
+
+// Fay's butterfly at 10.25 mm scale, written as CAM does: the longest chords
+// of sagitta 0.005 mm, coordinates rounded to 0.0001 mm.
+std::vector<Eigen::Vector3d> ButterflyPoints() {
+  const double scale = 10.25, sagitta = 0.005, end = 12 * M_PI;
+  const auto at = [&](double t) {
+    const double r = std::exp(std::cos(t)) - 2 * std::cos(4 * t) - std::pow(std::sin(t / 12), 5);
+    return Eigen::Vector3d(scale * r * std::sin(t), scale * r * std::cos(t), 0.0);
+  };
+  std::vector<Eigen::Vector3d> p{at(0.0)};
+  for (double t = 0.0; t < end;) {
+    double lo = 1e-6, hi = 0.2;
+    for (int k = 0; k < 40; ++k) {
+      const double dt = 0.5 * (lo + hi);
+      const Eigen::Vector3d a = at(t), b = at(std::min(end, t + dt)),
+                            m = at(std::min(end, t + dt / 2));
+      const double s = PointLineDistanceForTest(m, a, b);
+      (s > sagitta ? hi : lo) = dt;
+    }
+    t = std::min(end, t + lo);
+    p.push_back(at(t));
+  }
+  for (Eigen::Vector3d& x : p) x = (x * 1e4).array().round() / 1e4;
+  return p;
+}
+
+// The butterfly's points from `before` points ahead of its corner at point
+// 1720 (a turn of 65 degrees near the centre) to `after` points past it: a
+// span that ends at a real corner.
+G1Run ButterflyCornerRun(std::size_t before, std::size_t after) {
+  const std::vector<Eigen::Vector3d> p = ButterflyPoints();
+  const std::size_t corner = 1720;
+  CHECK_EQ(p.size(), 2574u);
+  CHECK_LT((p[corner] - p[corner - 1]).normalized().dot((p[corner + 1] - p[corner]).normalized()),
+           0.5);
+  G1Run run;
+  run.points_mm.assign(p.begin() + (corner - before), p.begin() + corner + after + 1);
+  run.feed_mm_per_min.assign(run.points_mm.size() - 1, 1000.0);
+  return run;
+}
+
+// Discrete curvature 2 sin(theta) / |P_{i+1} - P_{i-1}| at the vertices.
+double MaxVertexCurvature(const std::vector<Eigen::Vector3d>& p) {
+  double k = 0.0;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const Eigen::Vector3d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
+    k = std::max(k, 2.0 * a.cross(b).norm() / (a.norm() * b.norm()) / (p[i + 1] - p[i - 1]).norm());
+  }
+  return k;
+}
+
+// Near a corner the span's free end turns into it, sharper than the span's
+// own points but no sharper than the input at the corner. With the corner
+// allowance the span is a spline up to the corner; without it the pieces
+// next to the corner stay G1. Both ways inside the band, by independent code.
+TEST(SpanMethod, AFreeEndMayTurnIntoItsCornerAsSharplyAsTheInput) {
+  const G1Run run = ButterflyCornerRun(110, 40);
+  const auto fit = [&](double zone) {
+    FitPipelineOptions o;
+    o.tolerance_mm = 0.01;
+    o.span.corner_zone_segments = zone;
+    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+    return FitRun(run, o, *fitter);
+  };
+  const auto g1_moves = [](const RunFitResult& r) {
+    std::size_t n = 0;
+    for (const FittedPiece& p : r.pieces) {
+      if (p.kind == FittedPiece::Kind::kPolyline) n += p.last_point - p.first_point;
+    }
+    return n;
+  };
+  const RunFitResult without = fit(0.0);
+  const RunFitResult with = fit(1.0);
+  std::string notes;
+  for (const std::string& n : without.notes) notes += n + "\n";
+  EXPECT_GE(g1_moves(without), 20u) << notes;
+  EXPECT_LT(with.stats.span_rejected_curvature, without.stats.span_rejected_curvature);
+  EXPECT_LE(g1_moves(with) * 4, g1_moves(without));
+  // The pieces are contiguous (blends trim their neighbours): each input
+  // point against the nearest piece, each piece against the whole polyline.
+  std::vector<double> nearest(run.points_mm.size(), 1e9);
+  const double input_k = MaxVertexCurvature(run.points_mm);
+  const PolylineDistanceField field(run.points_mm);
+  for (const FittedPiece& p : with.pieces) {
+    const std::vector<double> d = DistancesToCurve(p.curve, run.points_mm);
+    for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
+    Eigen::Vector3d dc[3];
+    for (int i = 0; i <= 20000; ++i) {
+      const double u =
+          p.curve.StartParameter() + (p.curve.EndParameter() - p.curve.StartParameter()) * i / 2e4;
+      ASSERT_LE(field.Distance(p.curve.Evaluate(u)), 0.01) << "u " << u;
+      if (p.curve.degree < 3) continue;
+      p.curve.EvaluateDerivatives(u, 2, dc);
+      ASSERT_LE(dc[1].cross(dc[2]).norm() / std::pow(dc[1].norm(), 3), input_k) << "u " << u;
+    }
+  }
+  for (std::size_t i = 0; i < nearest.size(); ++i) EXPECT_LE(nearest[i], 0.01) << "point " << i;
 }
 
 }  // namespace
