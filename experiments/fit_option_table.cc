@@ -299,6 +299,9 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
   t->push_back(Double(KEY_FIELD(span.corner_zone_segments), Closed(0, 1e3),
                       "span method: near a corner, within this many of its segment lengths, a "
                       "span fit may turn as sharply as the input's corner"));
+  t->push_back(Double(KEY_FIELD(span.max_curvature_ratio_below_run_max), Closed(1e-3, 1e6),
+                      "span method: accept a span fit up to this x its points' curvature while "
+                      "below the run's sharpest vertex"));
   AddCeresFitterRows(
       "span.c2_fit.", [](auto& o) -> auto& { return o.span.c2_fit; }, t);
 }

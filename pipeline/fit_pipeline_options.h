@@ -83,6 +83,12 @@ struct SpanMethodOptions {
   // points inside the span cannot see the corner, and a free end bends
   // into it (count of segment lengths, 0 = no allowance).
   double corner_zone_segments = 1.0;
+  // A span fit up to this multiple of its points' curvature (plus the
+  // band's) is accepted too, as long as it stays below the run's sharpest
+  // vertex (the evaluation's discrete curvature): it then turns nowhere
+  // sharper than the input does somewhere in the run (dimensionless; at
+  // most max_curvature_ratio disables it).
+  double max_curvature_ratio_below_run_max = 5.0;
   // A span (or half) whose every point lies within the band of the chord
   // between its ends is written as that one straight move: a cubic would
   // cost its control points in blocks for the same straight path.

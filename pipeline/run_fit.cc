@@ -57,6 +57,7 @@ RunPlan PlanRun(const G1Run& run, const FitPipelineOptions& options) {
   plan.pre = PreprocessRun(run, options.preprocess);
   if (plan.method == FitMethod::kSpan) {
     plan.spans = PlanCornerSpans(plan.pre, run, options);
+    plan.max_vertex_curvature_per_mm = MaxVertexCurvature(plan.pre.reduced_points);
     return plan;
   }
   const std::vector<Subsection>& subs = plan.pre.subsections;

@@ -91,6 +91,9 @@ struct RunPlan {
   };
   std::vector<Span> spans;
   FitMethod method = FitMethod::kPaper;
+  // Span method: the run's sharpest vertex (MaxVertexCurvature of
+  // pre.reduced_points, 1/mm), the cap of a span fit's curvature.
+  double max_vertex_curvature_per_mm = 0.0;
 };
 
 struct SpanFitResult {

@@ -150,8 +150,15 @@ struct RangeFitter {
     // sharper than the input's. An imposed tangent that hooks is wrong.
     const double median = MedianSegmentLength(points);
     const double band_curvature = median > 0.0 ? 8.0 * tolerance / (median * median) : 0.0;
+    // Sharper still, up to a second ratio, while below the run's sharpest
+    // vertex: such a span turns nowhere sharper than its input does
+    // somewhere in the run.
     CurvatureCeiling ceiling;
-    ceiling.inside = options.span.max_curvature_ratio * PolylineCurvature(points) + band_curvature;
+    const double own = PolylineCurvature(points);
+    ceiling.inside = std::max(
+        options.span.max_curvature_ratio * own + band_curvature,
+        std::min(options.span.max_curvature_ratio_below_run_max * own + band_curvature,
+                 plan.max_vertex_curvature_per_mm));
     const std::vector<Eigen::Vector3d>& all = plan.pre.reduced_points;
     const double zone = options.span.corner_zone_segments;
     if (a == span_first && !start_tangent && zone > 0.0) {
@@ -250,6 +257,12 @@ struct RangeFitter {
 };
 
 }  // namespace
+
+double MaxVertexCurvature(const std::vector<Eigen::Vector3d>& points) {
+  double k = 0.0;
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) k = std::max(k, VertexCurvature(points, i));
+  return k;
+}
 
 std::vector<RunPlan::Span> PlanCornerSpans(const PreprocessedRun& pre, const G1Run& run,
                                            const FitPipelineOptions& options) {

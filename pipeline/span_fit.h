@@ -23,6 +23,10 @@ namespace tpfit {
 std::vector<RunPlan::Span> PlanCornerSpans(const PreprocessedRun& pre, const G1Run& run,
                                            const FitPipelineOptions& options);
 
+// The largest discrete curvature 2 sin(theta) / |P_{i+1} - P_{i-1}| at the
+// vertices of `points` (the evaluation's estimator on a G01 path).
+double MaxVertexCurvature(const std::vector<Eigen::Vector3d>& points);
+
 // Fits span [span.first_point, span.last_point] of the reduced points.
 SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
                            const FitPipelineOptions& options, const CurveFitter& fitter);

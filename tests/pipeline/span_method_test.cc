@@ -11,6 +11,7 @@
 
 #include "geometry/curve_polyline_bound.h"
 #include "geometry/point_curve_distance.h"
+#include "io/gcode_reader.h"
 #include "pipeline/fit_toolpath.h"
 #include "pipeline/fitter_factory.h"
 
@@ -188,6 +189,8 @@ TEST(SpanMethod, AFreeEndMayTurnIntoItsCornerAsSharplyAsTheInput) {
     FitPipelineOptions o;
     o.tolerance_mm = 0.01;
     o.span.corner_zone_segments = zone;
+    // The zone alone: no second ratio below the run's sharpest vertex.
+    o.span.max_curvature_ratio_below_run_max = o.span.max_curvature_ratio;
     const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
     return FitRun(run, o, *fitter);
   };
@@ -224,6 +227,51 @@ TEST(SpanMethod, AFreeEndMayTurnIntoItsCornerAsSharplyAsTheInput) {
     }
   }
   for (std::size_t i = 0; i < nearest.size(); ++i) EXPECT_LE(nearest[i], 0.01) << "point " << i;
+}
+
+// A span fit sharper than 3 x its own points is accepted up to 5 x while it
+// stays below the run's sharpest vertex; the path then turns nowhere
+// sharper than the input does (checked on dense samples), and holds the band
+// both ways.
+TEST(SpanMethod, ASharperFitIsAcceptedWhileBelowTheRunsSharpestVertex) {
+  // The first 800 moves of the insole finishing pass (real CAM data), at
+  // about 2 eps of its chordal tolerance.
+  Program program;
+  const Status read = ReadProgramFile(
+      std::string(TPFIT_DATA_DIR) + "/gcode/gsender_insole_surface_finish.gcode", &program);
+  ASSERT_TRUE(read.ok()) << read.message();
+  ASSERT_FALSE(program.toolpath.runs.empty());
+  G1Run run = program.toolpath.runs[0];
+  ASSERT_GT(run.points_mm.size(), 801u);
+  run.points_mm.resize(801);
+  run.feed_mm_per_min.resize(800);
+  const auto fit = [&](double below_run_max) {
+    FitPipelineOptions o;
+    o.tolerance_mm = 0.067;
+    o.span.max_curvature_ratio_below_run_max = below_run_max;
+    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+    return FitRun(run, o, *fitter);
+  };
+  const RunFitResult strict = fit(3.0);
+  const RunFitResult relaxed = fit(5.0);
+  EXPECT_LT(relaxed.stats.span_rejected_curvature, strict.stats.span_rejected_curvature);
+  const double input_k = MaxVertexCurvature(run.points_mm);
+  const PolylineDistanceField field(run.points_mm);
+  std::vector<double> nearest(run.points_mm.size(), 1e9);
+  for (const FittedPiece& p : relaxed.pieces) {
+    const std::vector<double> d = DistancesToCurve(p.curve, run.points_mm);
+    for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
+    Eigen::Vector3d dc[3];
+    for (int i = 0; i <= 20000; ++i) {
+      const double u =
+          p.curve.StartParameter() + (p.curve.EndParameter() - p.curve.StartParameter()) * i / 2e4;
+      ASSERT_LE(field.Distance(p.curve.Evaluate(u)), 0.067) << "u " << u;
+      if (p.curve.degree < 3) continue;
+      p.curve.EvaluateDerivatives(u, 2, dc);
+      ASSERT_LE(dc[1].cross(dc[2]).norm() / std::pow(dc[1].norm(), 3), input_k) << "u " << u;
+    }
+  }
+  for (std::size_t i = 0; i < nearest.size(); ++i) EXPECT_LE(nearest[i], 0.067) << "point " << i;
 }
 
 }  // namespace
