@@ -291,6 +291,9 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
   t->push_back(Int(KEY_FIELD(span.knot_refit_path_samplings), Closed(0, 100),
                    "span method: re-fits of a knot re-fit whose curve leaves the band between "
                    "inside points, sampled more there"));
+  t->push_back(Int(KEY_FIELD(span.path_rescue_insertions), Closed(0, 100),
+                   "span method: knot insertions re-fitting a span fit whose curve leaves the "
+                   "band between inside points"));
   t->push_back(Bool(KEY_FIELD(span.straight_lines),
                     "a span within the band of its chord is one straight move"));
   t->push_back(Double(KEY_FIELD(span.max_curvature_ratio), Closed(1e-3, 1e6),

@@ -129,10 +129,10 @@ BandFitOutcome FitInsideBand(const CurveFitter& fitter, const std::vector<Eigen:
       return out;
     }
     out.band = MeasureBand(fit.curve, field, tolerance_mm);
+    out.curve = fit.curve;
+    out.parameters = fit.parameters;
     if (out.band.Within(tolerance_mm)) {
       out.accepted = true;
-      out.curve = fit.curve;
-      out.parameters = fit.parameters;
       return out;
     }
     // More samples on the chords cannot bring the points closer.
@@ -402,6 +402,60 @@ KnotRemovalOutcome RemoveKnotsInsideBand(const CurveFitter& fitter, const FitReq
     }
   }
   return out;
+}
+
+bool RescueOffPathFit(const CurveFitter& fitter, const PolylineDistanceField& field,
+                      double tolerance_mm, const KnotRefitOptions& refit, int max_insertions,
+                      BandFitOutcome* outcome) {
+  BandFitOutcome& o = *outcome;
+  if (o.accepted || !o.path_off || !fitter.FitsOnGivenKnots() || o.curve.degree != 3 ||
+      o.parameters.size() != o.request.points.size()) {
+    return false;
+  }
+  BSplineCurve curve = o.curve;
+  std::vector<double> parameters = o.parameters;
+  BandDeviation band = o.band;
+  const auto always = [](const BSplineCurve&) { return true; };
+  for (int insertion = 0; insertion < max_insertions; ++insertion) {
+    // One knot in the middle of each knot interval the curve leaves from.
+    std::vector<double> knots = curve.knots, added;
+    for (const auto& [u0, u1] : band.outside) {
+      const double u = 0.5 * (u0 + u1);
+      const auto hi = std::upper_bound(knots.begin(), knots.end(), u);
+      if (hi == knots.begin() || hi == knots.end()) continue;
+      const double mid = 0.5 * (*(hi - 1) + *hi);
+      if (std::find(added.begin(), added.end(), mid) == added.end()) added.push_back(mid);
+    }
+    if (added.empty()) return false;
+    knots.insert(knots.end(), added.begin(), added.end());
+    std::sort(knots.begin(), knots.end());
+    if (static_cast<int>(knots.size()) - 4 > o.request.max_control_points) return false;
+    const std::optional<FitResult> fit = FitOnKnotsInsideBand(
+        fitter, o.request, knots, parameters, field, tolerance_mm, refit, always);
+    if (fit) {
+      o.accepted = true;
+      o.path_off = false;
+      o.curve = fit->curve;
+      o.parameters = fit->parameters;
+      o.band = MeasureBand(o.curve, field, tolerance_mm);
+      return true;
+    }
+    // Not inside: insert again where the plain re-fit on these knots leaves.
+    FitRequest trial = o.request;
+    trial.knots = knots;
+    trial.parameters = parameters;
+    const FitResult plain = fitter.Fit(trial);
+    std::string why;
+    if (!plain.usable || plain.curve.degree != 3 || !plain.curve.IsValid(&why) ||
+        plain.parameters.size() != o.request.points.size()) {
+      return false;
+    }
+    curve = plain.curve;
+    parameters = plain.parameters;
+    band = MeasureBand(curve, field, tolerance_mm);
+    if (band.points_mm > tolerance_mm) return false;
+  }
+  return false;
 }
 
 }  // namespace tpfit

@@ -78,7 +78,7 @@ class SegmentSampling {
 // points alone did not describe).
 struct BandFitOutcome {
   bool accepted = false;
-  BSplineCurve curve;   // when accepted
+  BSplineCurve curve;   // the last fit: the accepted one when accepted
   std::vector<double> parameters;  // the fitter's final u_i of request.points, if it has them
   BandDeviation band;   // of the last curve measured
   bool fit_failed = false;    // the fitter gave no usable spline
@@ -146,5 +146,16 @@ KnotRemovalOutcome RedistributeKnotsInsideBand(
     const std::vector<double>& parameters, const PolylineDistanceField& field,
     double tolerance_mm, int max_trials, const KnotRefitOptions& refit,
     const std::function<bool(const BSplineCurve&)>& acceptable);
+
+// A fit that holds the points but leaves the band between them
+// (outcome->path_off) gets one more knot in each knot interval it leaves
+// from and is re-fitted on those knots as a knot re-fit is (`refit`:
+// samplings, minimax), up to `max_insertions` times and within the
+// request's control-point cap. On success *outcome is accepted with that
+// curve. The adaptive fit may stop short of this: its rounds end where the
+// largest point residual stops falling, and those points are inside.
+bool RescueOffPathFit(const CurveFitter& fitter, const PolylineDistanceField& field,
+                      double tolerance_mm, const KnotRefitOptions& refit, int max_insertions,
+                      BandFitOutcome* outcome);
 
 }  // namespace tpfit

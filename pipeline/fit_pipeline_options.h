@@ -116,6 +116,11 @@ struct SpanMethodOptions {
   // the butterflies 464 -> 419 and 548 -> 464 control points; fit time at
   // 0.001 mm about +20 % (tiger 35 -> 43 s).
   int knot_refit_path_samplings = 2;
+  // A span fit whose points are inside but whose curve leaves the band
+  // between them gets a knot in each knot interval it leaves from and is
+  // re-fitted as the knot re-fits are, up to this many insertions (count,
+  // 0 = none; pipeline/band_fit.h RescueOffPathFit).
+  int path_rescue_insertions = 2;
   // The C2 fitter of whole spans: similarity-invariant energy scaling
   // (solvers/energy_weight_scaling.h) and a cap sized for long spans.
   CeresCurveFitterOptions c2_fit = DefaultSpanC2FitOptions();

@@ -126,9 +126,17 @@ struct RangeFitter {
                                               plan.pre.reduced_points.begin() + b + 1);
     const double tolerance = options.FitToleranceMm();
     const PolylineDistanceField field(points);
-    const BandFitOutcome fit = FitInsideBand(fitter, points, field, tolerance, options.band,
-                                             start_tangent, end_tangent);
+    BandFitOutcome fit = FitInsideBand(fitter, points, field, tolerance, options.band,
+                                       start_tangent, end_tangent);
     out->stats.band_refinements += fit.refinements;
+    KnotRefitOptions refit;
+    refit.minimax_rounds = options.span.minimax_rounds;
+    refit.path_samplings = options.span.knot_refit_path_samplings;
+    if (!fit.accepted && !fit.fit_failed && options.span.path_rescue_insertions > 0 &&
+        RescueOffPathFit(fitter, field, tolerance, refit, options.span.path_rescue_insertions,
+                         &fit)) {
+      ++out->stats.path_rescues;
+    }
     if (fit.fit_failed) {
       *why = "fit failed (" + fit.fitter_message + ")";
       ++out->stats.direct_rejected_fit;
@@ -175,9 +183,6 @@ struct RangeFitter {
         SampledCurvatureExcess(c, ceiling, &e, &kc);
         return e <= 1.0;
       };
-      KnotRefitOptions refit;
-      refit.minimax_rounds = options.span.minimax_rounds;
-      refit.path_samplings = options.span.knot_refit_path_samplings;
       const KnotRemovalOutcome placed =
           RedistributeKnotsInsideBand(fitter, fit.request, fit.curve, fit.parameters, field,
                                       tolerance,

@@ -263,5 +263,44 @@ TEST(KnotRemoval, KeepsACurveThatCrossesItselfInsideAndReturnsItsParameters) {
   ExpectInsideBothWays(fewer.curve, eight);
 }
 
+// A dense quarter arc, one 5 mm straight move, a dense quarter arc, fitted
+// from its points alone (no samples on the long move): the adaptive fit
+// holds the points but bulges on the long move. Knots inserted where it
+// leaves, re-fitted as the knot re-fits are, bring it inside both ways.
+TEST(KnotRemoval, AFitThatLeavesTheBandBetweenItsPointsIsRescuedByKnotsThere) {
+  std::vector<Eigen::Vector3d> p;
+  const double r = 10.0;
+  for (int i = 0; i <= 40; ++i) {
+    const double a = M_PI / 2 * i / 40.0;
+    p.emplace_back(r * std::sin(a), r - r * std::cos(a), 0.0);
+  }
+  for (int i = 0; i <= 40; ++i) {
+    const double a = M_PI / 2 * i / 40.0;
+    p.emplace_back(r * std::cos(a), r + 5.0 + r * std::sin(a), 0.0);
+  }
+  const CeresCurveFitter fitter{CeresCurveFitterOptions()};
+  const PolylineDistanceField field(p);
+  BandOptions no_samples;
+  no_samples.long_segment_factor = 0.0;
+  no_samples.max_refinements = 0;
+  BandFitOutcome fit =
+      FitInsideBand(fitter, p, field, kToleranceMm, no_samples, std::nullopt, std::nullopt);
+  ASSERT_FALSE(fit.accepted);
+  ASSERT_TRUE(fit.path_off) << fit.band.points_mm << " " << fit.band.path_mm;
+  // Independent check of the miss: the curve leaves the polyline's band.
+  double worst = 0.0;
+  for (int i = 0; i <= 20000; ++i) {
+    const double u = fit.curve.StartParameter() +
+                     (fit.curve.EndParameter() - fit.curve.StartParameter()) * i / 2e4;
+    worst = std::max(worst, field.Distance(fit.curve.Evaluate(u)));
+  }
+  EXPECT_GT(worst, kToleranceMm);
+  BandFitOutcome no_insertions = fit;
+  EXPECT_FALSE(RescueOffPathFit(fitter, field, kToleranceMm, Refit(2, 2), 0, &no_insertions));
+  ASSERT_TRUE(RescueOffPathFit(fitter, field, kToleranceMm, Refit(2, 2), 2, &fit));
+  EXPECT_TRUE(fit.accepted);
+  ExpectInsideBothWays(fit.curve, p);
+}
+
 }  // namespace
 }  // namespace tpfit
