@@ -408,8 +408,12 @@ bool RescueOffPathFit(const CurveFitter& fitter, const PolylineDistanceField& fi
                       double tolerance_mm, const KnotRefitOptions& refit, int max_insertions,
                       BandFitOutcome* outcome) {
   BandFitOutcome& o = *outcome;
+  // Only a near miss: far off, the knots needed are many and the re-fits
+  // rarely get inside (at 0.001 mm on tiger they cost a fifth of the fit).
+  constexpr double kReach = 1.5;  // x tolerance
   if (o.accepted || !o.path_off || !fitter.FitsOnGivenKnots() || o.curve.degree != 3 ||
-      o.parameters.size() != o.request.points.size()) {
+      o.parameters.size() != o.request.points.size() ||
+      !(o.band.path_mm <= kReach * tolerance_mm)) {
     return false;
   }
   BSplineCurve curve = o.curve;

@@ -147,9 +147,9 @@ KnotRemovalOutcome RedistributeKnotsInsideBand(
     double tolerance_mm, int max_trials, const KnotRefitOptions& refit,
     const std::function<bool(const BSplineCurve&)>& acceptable);
 
-// A fit that holds the points but leaves the band between them
-// (outcome->path_off) gets one more knot in each knot interval it leaves
-// from and is re-fitted on those knots as a knot re-fit is (`refit`:
+// A fit that holds the points but leaves the band between them by a little
+// (outcome->path_off, by at most half the tolerance more) gets one more knot
+// in each knot interval it leaves from and is re-fitted on those knots as a knot re-fit is (`refit`:
 // samplings, minimax), up to `max_insertions` times and within the
 // request's control-point cap. On success *outcome is accepted with that
 // curve. The adaptive fit may stop short of this: its rounds end where the

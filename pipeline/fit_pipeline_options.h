@@ -119,7 +119,8 @@ struct SpanMethodOptions {
   // A span fit whose points are inside but whose curve leaves the band
   // between them gets a knot in each knot interval it leaves from and is
   // re-fitted as the knot re-fits are, up to this many insertions (count,
-  // 0 = none; pipeline/band_fit.h RescueOffPathFit).
+  // 0 = none; only a miss by at most 1.5 x the tolerance; pipeline/band_fit.h
+  // RescueOffPathFit).
   int path_rescue_insertions = 2;
   // The C2 fitter of whole spans: similarity-invariant energy scaling
   // (solvers/energy_weight_scaling.h) and a cap sized for long spans.

@@ -263,11 +263,9 @@ TEST(KnotRemoval, KeepsACurveThatCrossesItselfInsideAndReturnsItsParameters) {
   ExpectInsideBothWays(fewer.curve, eight);
 }
 
-// A dense quarter arc, one 5 mm straight move, a dense quarter arc, fitted
-// from its points alone (no samples on the long move): the adaptive fit
-// holds the points but bulges on the long move. Knots inserted where it
-// leaves, re-fitted as the knot re-fits are, bring it inside both ways.
-TEST(KnotRemoval, AFitThatLeavesTheBandBetweenItsPointsIsRescuedByKnotsThere) {
+// A dense quarter arc, one straight move `length` mm long, a dense quarter
+// arc (10 mm radius, 40 chords each).
+std::vector<Eigen::Vector3d> ArcLineArc(double length) {
   std::vector<Eigen::Vector3d> p;
   const double r = 10.0;
   for (int i = 0; i <= 40; ++i) {
@@ -276,30 +274,54 @@ TEST(KnotRemoval, AFitThatLeavesTheBandBetweenItsPointsIsRescuedByKnotsThere) {
   }
   for (int i = 0; i <= 40; ++i) {
     const double a = M_PI / 2 * i / 40.0;
-    p.emplace_back(r * std::cos(a), r + 5.0 + r * std::sin(a), 0.0);
+    p.emplace_back(r * std::cos(a), r + length + r * std::sin(a), 0.0);
   }
+  return p;
+}
+
+// The largest distance of dense curve samples to the polyline.
+double WorstPathDistance(const BSplineCurve& c, const PolylineDistanceField& field) {
+  double worst = 0.0;
+  for (int i = 0; i <= 20000; ++i) {
+    const double u = c.StartParameter() + (c.EndParameter() - c.StartParameter()) * i / 2e4;
+    worst = std::max(worst, field.Distance(c.Evaluate(u)));
+  }
+  return worst;
+}
+
+// Fitted from its points alone (no samples on the long move), the adaptive
+// fit holds the points but bulges on the long move. With a 2 mm move the
+// miss is small: knots inserted where the curve leaves, re-fitted as the
+// knot re-fits are, bring it inside both ways. With a 5 mm move it misses by
+// 8 tolerances, and the rescue, for near misses only, is not tried.
+TEST(KnotRemoval, AFitThatLeavesTheBandBetweenItsPointsIsRescuedByKnotsThere) {
   const CeresCurveFitter fitter{CeresCurveFitterOptions()};
-  const PolylineDistanceField field(p);
   BandOptions no_samples;
   no_samples.long_segment_factor = 0.0;
   no_samples.max_refinements = 0;
-  BandFitOutcome fit =
-      FitInsideBand(fitter, p, field, kToleranceMm, no_samples, std::nullopt, std::nullopt);
-  ASSERT_FALSE(fit.accepted);
-  ASSERT_TRUE(fit.path_off) << fit.band.points_mm << " " << fit.band.path_mm;
-  // Independent check of the miss: the curve leaves the polyline's band.
-  double worst = 0.0;
-  for (int i = 0; i <= 20000; ++i) {
-    const double u = fit.curve.StartParameter() +
-                     (fit.curve.EndParameter() - fit.curve.StartParameter()) * i / 2e4;
-    worst = std::max(worst, field.Distance(fit.curve.Evaluate(u)));
+  for (const double length : {2.0, 5.0}) {
+    const std::vector<Eigen::Vector3d> p = ArcLineArc(length);
+    const PolylineDistanceField field(p);
+    BandFitOutcome fit =
+        FitInsideBand(fitter, p, field, kToleranceMm, no_samples, std::nullopt, std::nullopt);
+    ASSERT_FALSE(fit.accepted);
+    ASSERT_TRUE(fit.path_off) << fit.band.points_mm << " " << fit.band.path_mm;
+    const double worst = WorstPathDistance(fit.curve, field);  // independent of the bound
+    EXPECT_GT(worst, kToleranceMm);
+    BandFitOutcome no_insertions = fit;
+    EXPECT_FALSE(RescueOffPathFit(fitter, field, kToleranceMm, Refit(2, 2), 0, &no_insertions));
+    const bool rescued = RescueOffPathFit(fitter, field, kToleranceMm, Refit(2, 2), 2, &fit);
+    if (length == 2.0) {
+      EXPECT_LT(worst, 1.5 * kToleranceMm);
+      ASSERT_TRUE(rescued);
+      EXPECT_TRUE(fit.accepted);
+      ExpectInsideBothWays(fit.curve, p);
+    } else {
+      EXPECT_GT(worst, 1.5 * kToleranceMm);
+      EXPECT_FALSE(rescued);
+      EXPECT_FALSE(fit.accepted);
+    }
   }
-  EXPECT_GT(worst, kToleranceMm);
-  BandFitOutcome no_insertions = fit;
-  EXPECT_FALSE(RescueOffPathFit(fitter, field, kToleranceMm, Refit(2, 2), 0, &no_insertions));
-  ASSERT_TRUE(RescueOffPathFit(fitter, field, kToleranceMm, Refit(2, 2), 2, &fit));
-  EXPECT_TRUE(fit.accepted);
-  ExpectInsideBothWays(fit.curve, p);
 }
 
 }  // namespace
