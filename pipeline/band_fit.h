@@ -149,9 +149,9 @@ KnotRemovalOutcome RedistributeKnotsInsideBand(
 
 // A fit that holds the points but leaves the band between them by a little
 // (outcome->path_off, by at most half the tolerance more) gets one more knot
-// in each knot interval it leaves from and is re-fitted on those knots as a knot re-fit is (`refit`:
-// samplings, minimax), up to `max_insertions` times and within the
-// request's control-point cap. On success *outcome is accepted with that
+// in each knot interval it leaves from and is re-fitted on those knots as a
+// knot re-fit is (`refit`: samplings, minimax), up to `max_insertions` times
+// and within the request's control-point cap. On success *outcome is accepted with that
 // curve. The adaptive fit may stop short of this: its rounds end where the
 // largest point residual stops falling, and those points are inside.
 bool RescueOffPathFit(const CurveFitter& fitter, const PolylineDistanceField& field,

@@ -50,7 +50,7 @@ struct RunFitStats {
   std::size_t direct_rejected_points = 0;
   std::size_t direct_rejected_path = 0;
   std::size_t span_rejected_curvature = 0;  // span fits sharper than their points
-  std::size_t path_rescues = 0;  // span fits off the band between points, inside after knot insertion
+  std::size_t path_rescues = 0;  // span fits off the band between points, inside with more knots
   std::size_t band_refinements = 0;  // re-fits with samples added where a curve left the band
   std::size_t knots_removed = 0;     // span method: interior knots the band did not need
   std::size_t soft_breaks = 0;
@@ -93,7 +93,7 @@ struct RunPlan {
   std::vector<Span> spans;
   FitMethod method = FitMethod::kPaper;
   // Span method: the run's sharpest vertex (MaxVertexCurvature of
-  // pre.reduced_points, 1/mm), the cap of a span fit's curvature.
+  // pre.reduced_points, 1/mm), the bound of span.max_curvature_ratio_below_run_max.
   double max_vertex_curvature_per_mm = 0.0;
 };
 

@@ -16,31 +16,25 @@
 namespace tpfit {
 namespace {
 
-// Largest discrete curvature of the points, 2 sin(theta_i) / |P_{i+1} -
-// P_{i-1}| (the evaluation's estimator of a G01 path), at least the
-// curvature of a circle through the span's ends of radius equal to its
-// chord (so a straight span still admits a gentle curve).
-double PolylineCurvature(const std::vector<Eigen::Vector3d>& p) {
-  double k = 0.0;
-  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
-    const Eigen::Vector3d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
-    const double base = (p[i + 1] - p[i - 1]).norm();
-    if (!(a.norm() > 0.0) || !(b.norm() > 0.0) || !(base > 0.0)) continue;
-    const double sine = a.cross(b).norm() / (a.norm() * b.norm());
-    k = std::max(k, 2.0 * sine / base);
-  }
-  const double chord = (p.back() - p.front()).norm();
-  return chord > 0.0 ? std::max(k, 1.0 / chord) : k;
-}
-
-// The discrete curvature of the polyline at vertex i of p (the estimator
-// above); 0 at an end, which has no turn.
+// The discrete curvature 2 sin(theta_i) / |P_{i+1} - P_{i-1}| of the
+// polyline at vertex i of p (the evaluation's estimator of a G01 path); 0 at
+// an end, which has no turn.
 double VertexCurvature(const std::vector<Eigen::Vector3d>& p, std::size_t i) {
   if (i == 0 || i + 1 >= p.size()) return 0.0;
   const Eigen::Vector3d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
   const double base = (p[i + 1] - p[i - 1]).norm();
   if (!(a.norm() > 0.0) || !(b.norm() > 0.0) || !(base > 0.0)) return 0.0;
   return 2.0 * a.cross(b).norm() / (a.norm() * b.norm()) / base;
+}
+
+// Largest vertex curvature of the points, at least the curvature of a
+// circle through the span's ends of radius equal to its chord (so a
+// straight span still admits a gentle curve).
+double PolylineCurvature(const std::vector<Eigen::Vector3d>& p) {
+  double k = 0.0;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) k = std::max(k, VertexCurvature(p, i));
+  const double chord = (p.back() - p.front()).norm();
+  return chord > 0.0 ? std::max(k, 1.0 / chord) : k;
 }
 
 // How sharp a span's curve may turn: `inside` everywhere, and near a corner
@@ -170,10 +164,12 @@ struct RangeFitter {
     const std::vector<Eigen::Vector3d>& all = plan.pre.reduced_points;
     const double zone = options.span.corner_zone_segments;
     if (a == span_first && !start_tangent && zone > 0.0) {
-      ceiling.corners.push_back({all[a], zone * (all[a + 1] - all[a]).norm(), VertexCurvature(all, a)});
+      ceiling.corners.push_back(
+          {all[a], zone * (all[a + 1] - all[a]).norm(), VertexCurvature(all, a)});
     }
     if (b == span_last && !end_tangent && zone > 0.0) {
-      ceiling.corners.push_back({all[b], zone * (all[b] - all[b - 1]).norm(), VertexCurvature(all, b)});
+      ceiling.corners.push_back(
+          {all[b], zone * (all[b] - all[b - 1]).norm(), VertexCurvature(all, b)});
     }
     double excess = 0.0, k = 0.0;
     SampledCurvatureExcess(fit.curve, ceiling, &excess, &k);
