@@ -239,11 +239,14 @@ bool SampleWhereOutside(const std::vector<std::pair<double, double>>& outside,
 // its residual, normalized) and tried again. A fit whose points are inside
 // but whose curve leaves the band between them is fitted again with the
 // polyline sampled there, as FitInsideBand samples the first fit.
+// `first_fit`, if given, gets the first fit made (the request's points and
+// weights on `knots`), whatever the outcome.
 std::optional<FitResult> FitOnKnotsInsideBand(
     const CurveFitter& fitter, const FitRequest& request, std::vector<double> knots,
     const std::vector<double>& parameters, const PolylineDistanceField& field,
     double tolerance_mm, const KnotRefitOptions& refit,
-    const std::function<bool(const BSplineCurve&)>& acceptable) {
+    const std::function<bool(const BSplineCurve&)>& acceptable,
+    FitResult* first_fit = nullptr) {
   constexpr double kReach = 1.5;  // x tolerance: a miss the re-weighting may close
   FitRequest trial = request;
   trial.knots = std::move(knots);
@@ -252,6 +255,7 @@ std::optional<FitResult> FitOnKnotsInsideBand(
   int rounds = 0, samplings = 0;
   for (;;) {
     FitResult fit = fitter.Fit(trial);
+    if (first_fit != nullptr && rounds == 0 && samplings == 0) *first_fit = fit;
     std::string why;
     if (!fit.usable || fit.curve.degree != 3 || !fit.curve.IsValid(&why)) return std::nullopt;
     const std::size_t n = trial.points.size();
@@ -434,8 +438,11 @@ bool RescueOffPathFit(const CurveFitter& fitter, const PolylineDistanceField& fi
     knots.insert(knots.end(), added.begin(), added.end());
     std::sort(knots.begin(), knots.end());
     if (static_cast<int>(knots.size()) - 4 > o.request.max_control_points) return false;
+    // The re-fit's first, plain fit on these knots is where the next
+    // insertion goes if it does not get inside.
+    FitResult plain;
     const std::optional<FitResult> fit = FitOnKnotsInsideBand(
-        fitter, o.request, knots, parameters, field, tolerance_mm, refit, always);
+        fitter, o.request, knots, parameters, field, tolerance_mm, refit, always, &plain);
     if (fit) {
       o.accepted = true;
       o.path_off = false;
@@ -444,11 +451,6 @@ bool RescueOffPathFit(const CurveFitter& fitter, const PolylineDistanceField& fi
       o.band = MeasureBand(o.curve, field, tolerance_mm);
       return true;
     }
-    // Not inside: insert again where the plain re-fit on these knots leaves.
-    FitRequest trial = o.request;
-    trial.knots = knots;
-    trial.parameters = parameters;
-    const FitResult plain = fitter.Fit(trial);
     std::string why;
     if (!plain.usable || plain.curve.degree != 3 || !plain.curve.IsValid(&why) ||
         plain.parameters.size() != o.request.points.size()) {

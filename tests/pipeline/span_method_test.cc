@@ -179,6 +179,33 @@ double MaxVertexCurvature(const std::vector<Eigen::Vector3d>& p) {
   return k;
 }
 
+// The pieces are contiguous (blends trim their neighbours): each input
+// point against the nearest piece (exact distances), dense samples of each
+// piece against the whole polyline, and no cubic sample sharper than the
+// input's sharpest vertex.
+void ExpectInsideAndNoSharperThanTheInput(const G1Run& run, const RunFitResult& fit,
+                                          double tolerance_mm) {
+  std::vector<double> nearest(run.points_mm.size(), 1e9);
+  const double input_k = MaxVertexCurvature(run.points_mm);
+  const PolylineDistanceField field(run.points_mm);
+  for (const FittedPiece& p : fit.pieces) {
+    const std::vector<double> d = DistancesToCurve(p.curve, run.points_mm);
+    for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
+    Eigen::Vector3d dc[3];
+    for (int i = 0; i <= 20000; ++i) {
+      const double u =
+          p.curve.StartParameter() + (p.curve.EndParameter() - p.curve.StartParameter()) * i / 2e4;
+      ASSERT_LE(field.Distance(p.curve.Evaluate(u)), tolerance_mm) << "u " << u;
+      if (p.curve.degree < 3) continue;
+      p.curve.EvaluateDerivatives(u, 2, dc);
+      ASSERT_LE(dc[1].cross(dc[2]).norm() / std::pow(dc[1].norm(), 3), input_k) << "u " << u;
+    }
+  }
+  for (std::size_t i = 0; i < nearest.size(); ++i) {
+    EXPECT_LE(nearest[i], tolerance_mm) << "point " << i;
+  }
+}
+
 // Near a corner the span's free end turns into it, sharper than the span's
 // own points but no sharper than the input at the corner. With the corner
 // allowance the span is a spline up to the corner; without it the pieces
@@ -208,25 +235,7 @@ TEST(SpanMethod, AFreeEndMayTurnIntoItsCornerAsSharplyAsTheInput) {
   EXPECT_GE(g1_moves(without), 20u) << notes;
   EXPECT_LT(with.stats.span_rejected_curvature, without.stats.span_rejected_curvature);
   EXPECT_LE(g1_moves(with) * 4, g1_moves(without));
-  // The pieces are contiguous (blends trim their neighbours): each input
-  // point against the nearest piece, each piece against the whole polyline.
-  std::vector<double> nearest(run.points_mm.size(), 1e9);
-  const double input_k = MaxVertexCurvature(run.points_mm);
-  const PolylineDistanceField field(run.points_mm);
-  for (const FittedPiece& p : with.pieces) {
-    const std::vector<double> d = DistancesToCurve(p.curve, run.points_mm);
-    for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
-    Eigen::Vector3d dc[3];
-    for (int i = 0; i <= 20000; ++i) {
-      const double u =
-          p.curve.StartParameter() + (p.curve.EndParameter() - p.curve.StartParameter()) * i / 2e4;
-      ASSERT_LE(field.Distance(p.curve.Evaluate(u)), 0.01) << "u " << u;
-      if (p.curve.degree < 3) continue;
-      p.curve.EvaluateDerivatives(u, 2, dc);
-      ASSERT_LE(dc[1].cross(dc[2]).norm() / std::pow(dc[1].norm(), 3), input_k) << "u " << u;
-    }
-  }
-  for (std::size_t i = 0; i < nearest.size(); ++i) EXPECT_LE(nearest[i], 0.01) << "point " << i;
+  ExpectInsideAndNoSharperThanTheInput(run, with, 0.01);
 }
 
 // A span fit sharper than 3 x its own points is accepted up to 5 x while it
@@ -255,23 +264,7 @@ TEST(SpanMethod, ASharperFitIsAcceptedWhileBelowTheRunsSharpestVertex) {
   const RunFitResult strict = fit(3.0);
   const RunFitResult relaxed = fit(5.0);
   EXPECT_LT(relaxed.stats.span_rejected_curvature, strict.stats.span_rejected_curvature);
-  const double input_k = MaxVertexCurvature(run.points_mm);
-  const PolylineDistanceField field(run.points_mm);
-  std::vector<double> nearest(run.points_mm.size(), 1e9);
-  for (const FittedPiece& p : relaxed.pieces) {
-    const std::vector<double> d = DistancesToCurve(p.curve, run.points_mm);
-    for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
-    Eigen::Vector3d dc[3];
-    for (int i = 0; i <= 20000; ++i) {
-      const double u =
-          p.curve.StartParameter() + (p.curve.EndParameter() - p.curve.StartParameter()) * i / 2e4;
-      ASSERT_LE(field.Distance(p.curve.Evaluate(u)), 0.067) << "u " << u;
-      if (p.curve.degree < 3) continue;
-      p.curve.EvaluateDerivatives(u, 2, dc);
-      ASSERT_LE(dc[1].cross(dc[2]).norm() / std::pow(dc[1].norm(), 3), input_k) << "u " << u;
-    }
-  }
-  for (std::size_t i = 0; i < nearest.size(); ++i) EXPECT_LE(nearest[i], 0.067) << "point " << i;
+  ExpectInsideAndNoSharperThanTheInput(run, relaxed, 0.067);
 }
 
 }  // namespace
