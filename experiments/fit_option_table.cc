@@ -296,6 +296,9 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
                    "band between inside points"));
   t->push_back(Bool(KEY_FIELD(span.straight_lines),
                     "a span within the band of its chord is one straight move"));
+  t->push_back(Bool(KEY_FIELD(span.reject_backtracking),
+                    "span method: reject a span fit that runs backwards against its polyline "
+                    "inside the band"));
   t->push_back(Double(KEY_FIELD(span.max_curvature_ratio), Closed(1e-3, 1e6),
                       "span method: reject a span fit sharper than this x its points' curvature "
                       "(plus the band's own 8 d / h^2)"));

@@ -148,6 +148,28 @@ int PolylineDistanceField::NearestSegment(const Eigen::Vector3d& p) const {
   return segment;
 }
 
+bool PolylineDistanceField::SearchAlong(int index, const Eigen::Vector3d& p,
+                                        const Eigen::Vector3d& direction, double radius_mm) const {
+  const Node& node = nodes_[index];
+  if (BoxDistance(p, node.lo, node.hi) > radius_mm) return false;
+  if (node.left < 0) {
+    for (int s = node.first; s <= node.last; ++s) {
+      const Eigen::Vector3d& a = points_[s];
+      const Eigen::Vector3d& b = points_[std::min<std::size_t>(s + 1, points_.size() - 1)];
+      if ((b - a).dot(direction) > 0.0 && PointSegmentDistance(p, a, b) <= radius_mm) return true;
+    }
+    return false;
+  }
+  return SearchAlong(node.left, p, direction, radius_mm) ||
+         SearchAlong(node.right, p, direction, radius_mm);
+}
+
+bool PolylineDistanceField::HasSegmentAlong(const Eigen::Vector3d& p,
+                                            const Eigen::Vector3d& direction,
+                                            double radius_mm) const {
+  return SearchAlong(root_, p, direction, radius_mm);
+}
+
 // A node can only hold a segment whose hull maximum is at least the largest
 // box distance of the hull points (every segment lies inside the box).
 void PolylineDistanceField::SearchHull(int index, const std::vector<Eigen::Vector3d>& hull,

@@ -55,6 +55,10 @@ class PolylineDistanceField {
   double Distance(const Eigen::Vector3d& p) const;
   // Index of a nearest segment (i: from point i to point i + 1).
   int NearestSegment(const Eigen::Vector3d& p) const;
+  // True when a segment within `radius_mm` of p points along `direction`
+  // (positive dot product): a curve there with that tangent runs forward.
+  bool HasSegmentAlong(const Eigen::Vector3d& p, const Eigen::Vector3d& direction,
+                       double radius_mm) const;
 
   // min over segments of max over `hull` of the distance to that segment:
   // an upper bound of the distance of every point in the hull's convex hull.
@@ -79,6 +83,8 @@ class PolylineDistanceField {
   };
   int Build(int first, int last);
   void SearchPoint(int node, const Eigen::Vector3d& p, double* best, int* segment) const;
+  bool SearchAlong(int node, const Eigen::Vector3d& p, const Eigen::Vector3d& direction,
+                   double radius_mm) const;
   void SearchHull(int node, const std::vector<Eigen::Vector3d>& hull, double* best) const;
   double SegmentHullMax(int segment, const std::vector<Eigen::Vector3d>& hull) const;
 

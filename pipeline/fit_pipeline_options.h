@@ -93,6 +93,11 @@ struct SpanMethodOptions {
   // between its ends is written as that one straight move: a cubic would
   // cost its control points in blocks for the same straight path.
   bool straight_lines = true;
+  // Reject a span fit that runs backwards against its polyline somewhere
+  // (geometry/curve_progress.h): inside the band a loop can go forward, back
+  // and forward again, and the machine would re-cut that stretch. Such fits
+  // are also where the output turned sharper than the input (stellabee).
+  bool reject_backtracking = true;
   // Re-fits spent per accepted span fit on removing knots the band does not
   // need (pipeline/band_fit.h RemoveKnotsInsideBand; count, 0 = off; only
   // fitters that fit on given knots, i.e. ceres).

@@ -38,6 +38,7 @@ void WriteStats(const RunFitStats& s, JsonWriter* w) {
   w->Field("direct_rejected_path", s.direct_rejected_path);
   w->Field("band_refinements", s.band_refinements);
   w->Field("span_rejected_curvature", s.span_rejected_curvature);
+  w->Field("span_rejected_backtracking", s.span_rejected_backtracking);
   w->Field("path_rescues", s.path_rescues);
   w->Field("blend_rejected_path", s.blend_rejected_path);
   w->Field("soft_breaks", s.soft_breaks).Field("blends", s.blends);

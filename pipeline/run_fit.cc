@@ -36,6 +36,7 @@ void AccumulateStats(const RunFitStats& s, RunFitStats* total) {
   total->direct_rejected_path += s.direct_rejected_path;
   total->band_refinements += s.band_refinements;
   total->span_rejected_curvature += s.span_rejected_curvature;
+  total->span_rejected_backtracking += s.span_rejected_backtracking;
   total->path_rescues += s.path_rescues;
   total->blend_rejected_path += s.blend_rejected_path;
   total->soft_breaks += s.soft_breaks;

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "geometry/curve_polyline_bound.h"
+#include "geometry/curve_progress.h"
 #include "geometry/frenet.h"
 #include "geometry/polyline.h"
 #include "pipeline/band_fit.h"
@@ -15,6 +16,10 @@
 
 namespace tpfit {
 namespace {
+
+// Tangent samples per knot span of the backtracking check: a loop inside
+// the band turns half a turn, over a good part of a knot interval.
+constexpr int kProgressSamplesPerSpan = 16;
 
 // The discrete curvature 2 sin(theta_i) / |P_{i+1} - P_{i-1}| of the
 // polyline at vertex i of p (the evaluation's estimator of a G01 path); 0 at
@@ -171,13 +176,25 @@ struct RangeFitter {
       ceiling.corners.push_back(
           {all[b], zone * (all[b] - all[b - 1]).norm(), VertexCurvature(all, b)});
     }
+    // The band is proven, so every curve point has a segment within the
+    // tolerance; the search radius only absorbs rounding.
+    const double along_radius = tolerance * (1.0 + 1e-9) + 1e-12;
+    const auto runs_back = [&](const BSplineCurve& c) {
+      return options.span.reject_backtracking &&
+             FirstBackwardParameter(c, field, along_radius, kProgressSamplesPerSpan).has_value();
+    };
+    if (runs_back(fit.curve)) {
+      *why = "runs backwards inside the band";
+      ++out->stats.span_rejected_backtracking;
+      return std::nullopt;
+    }
     double excess = 0.0, k = 0.0;
     SampledCurvatureExcess(fit.curve, ceiling, &excess, &k);
     if (excess <= 1.0) {
       const auto gentle = [&](const BSplineCurve& c) {
         double e = 0.0, kc = 0.0;
         SampledCurvatureExcess(c, ceiling, &e, &kc);
-        return e <= 1.0;
+        return e <= 1.0 && !runs_back(c);
       };
       const KnotRemovalOutcome placed =
           RedistributeKnotsInsideBand(fitter, fit.request, fit.curve, fit.parameters, field,

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "geometry/curve_polyline_bound.h"
+#include "geometry/polyline.h"
 #include "geometry/point_curve_distance.h"
 #include "io/gcode_reader.h"
 #include "pipeline/fit_toolpath.h"
@@ -265,6 +266,89 @@ TEST(SpanMethod, ASharperFitIsAcceptedWhileBelowTheRunsSharpestVertex) {
   const RunFitResult relaxed = fit(5.0);
   EXPECT_LT(relaxed.stats.span_rejected_curvature, strict.stats.span_rejected_curvature);
   ExpectInsideAndNoSharperThanTheInput(run, relaxed, 0.067);
+}
+
+// True when the curve, sampled densely, somewhere runs against every input
+// segment within the tolerance of it (brute force over all segments; the
+// pipeline's own check searches a box tree at 16 samples a knot span).
+bool RunsBackwardsForTest(const BSplineCurve& c, const std::vector<Eigen::Vector3d>& p,
+                          double tolerance_mm) {
+  Eigen::Vector3d d[2];
+  for (int i = 0; i <= 20000; ++i) {
+    const double u = c.StartParameter() + (c.EndParameter() - c.StartParameter()) * i / 2e4;
+    c.EvaluateDerivatives(u, 1, d);
+    bool forward = false;
+    for (std::size_t s = 0; s + 1 < p.size() && !forward; ++s) {
+      forward = (p[s + 1] - p[s]).dot(d[1]) > 0.0 &&
+                PointSegmentDistance(d[0], p[s], p[s + 1]) <= tolerance_mm * (1.0 + 1e-9);
+    }
+    if (!forward) return true;
+  }
+  return false;
+}
+
+// Stellabee's raster over a quantised height field (real CAM data) near
+// 2 eps: in the whole file at 0.1019 mm a span fit went forward, back by
+// 0.38 mm and forward again inside the band where the input runs straight
+// on. Without the check some fit of this run loops so; with it no piece
+// runs backwards (by independent brute force) and the band holds both ways.
+TEST(SpanMethod, NoFittedPieceRunsBackwardsInsideTheBand) {
+  Program program;
+  const Status read = ReadProgramFile(
+      std::string(TPFIT_DATA_DIR) + "/gcode/linuxcnc_stellabee_raster_finish_inch.ngc", &program);
+  ASSERT_TRUE(read.ok()) << read.message();
+  // The G1 run through (38.862, 7.5692, -5.45338) mm (34 points: arcs cut
+  // the raster line), at most 60 moves either side.
+  const Eigen::Vector3d mark(38.862, 7.5692, -5.45338);
+  G1Run run;
+  for (const G1Run& r : program.toolpath.runs) {
+    for (std::size_t i = 0; i < r.points_mm.size(); ++i) {
+      if ((r.points_mm[i] - mark).norm() > 1e-3) continue;
+      const std::size_t a = i > 60 ? i - 60 : 0, b = std::min(r.points_mm.size() - 1, i + 60);
+      run.points_mm.assign(r.points_mm.begin() + a, r.points_mm.begin() + b + 1);
+      run.feed_mm_per_min.assign(r.feed_mm_per_min.begin() + a, r.feed_mm_per_min.begin() + b);
+    }
+  }
+  ASSERT_GE(run.points_mm.size(), 20u);
+  // Spline output (no chord share), at tolerances around 2 eps = 0.102 mm:
+  // which of them makes a fit loop depends on the knots the search finds.
+  int loose_backwards = 0;
+  std::size_t rejected = 0;
+  for (double tolerance : {0.08, 0.09, 0.1, 0.101916, 0.11, 0.12}) {
+    const auto fit = [&](bool reject) {
+      FitPipelineOptions o;
+      o.tolerance_mm = tolerance;
+      o.spline_output = true;
+      o.span.reject_backtracking = reject;
+      const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+      return FitRun(run, o, *fitter);
+    };
+    const auto backwards = [&](const RunFitResult& r) {
+      int n = 0;
+      for (const FittedPiece& p : r.pieces) {
+        n += RunsBackwardsForTest(p.curve, run.points_mm, tolerance);
+      }
+      return n;
+    };
+    loose_backwards += backwards(fit(false));
+    const RunFitResult checked = fit(true);
+    rejected += checked.stats.span_rejected_backtracking;
+    EXPECT_EQ(backwards(checked), 0) << tolerance;
+    std::vector<double> nearest(run.points_mm.size(), 1e9);
+    const PolylineDistanceField field(run.points_mm);
+    for (const FittedPiece& p : checked.pieces) {
+      const std::vector<double> d = DistancesToCurve(p.curve, run.points_mm);
+      for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
+      for (int i = 0; i <= 20000; ++i) {
+        const double u = p.curve.StartParameter() +
+                         (p.curve.EndParameter() - p.curve.StartParameter()) * i / 2e4;
+        ASSERT_LE(field.Distance(p.curve.Evaluate(u)), tolerance) << "u " << u;
+      }
+    }
+    for (std::size_t i = 0; i < nearest.size(); ++i) EXPECT_LE(nearest[i], tolerance) << i;
+  }
+  EXPECT_GE(loose_backwards, 1);
+  EXPECT_GE(rejected, 1u);
 }
 
 }  // namespace
