@@ -4,7 +4,8 @@
 // candidates, and tolerance-level noise alone turns short segments by tens
 // of degrees, so runs fall apart into pieces of a few points that stay G1.
 // Here a vertex is a corner when its turning angle exceeds abs_angle_rad AND
-// the path still turns by at least wide_angle_fraction of that when measured
+// the path still turns by at least wide_angle_fraction of that (by default
+// all of it) when measured
 // over chords at least `baseline` long on either side (baseline =
 // baseline_tolerances x the tolerance, and at least the two neighbouring
 // segments), and beyond what noise could do to those chords: noise of size
@@ -32,8 +33,12 @@ struct CornerBreakOptions {
   // (dimensionless).
   double baseline_tolerances = 10.0;
   // The wide turning angle must reach this fraction of abs_angle_rad
-  // (dimensionless, in (0, 1]).
-  double wide_angle_fraction = 0.5;
+  // (dimensionless, in (0, 1]). 1: a vertex that turns less than the corner
+  // angle at the scale of the chords is a bend a curve rounds inside the
+  // band. Measured at 2 eps against 0.5: flower C2 breaks 998 -> 781 (input
+  // 826), stellabee 1.83 -> 1.93 moves per sinumerik block, cameo 2.29 ->
+  // 2.24; the other corpus files unchanged.
+  double wide_angle_fraction = 1.0;
   bool IsValid(std::string* why) const;
 };
 

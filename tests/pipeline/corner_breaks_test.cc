@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -135,6 +136,35 @@ TEST(CornerBreaks, ForcedBreaksAndRunEndsAreKept) {
   const std::vector<std::size_t> found =
       IdentifyCornerBreaks(path.points, {100, 250}, kToleranceMm, CornerBreakOptions());
   EXPECT_EQ(found, (std::vector<std::size_t>{0, 100, 250, path.points.size() - 1}));
+}
+
+// A straight line along X with a triangular bump 3 tolerances high and 10
+// wide: its apex turns by 62 degrees, but over the wide test's chords of 10
+// tolerances by 33 degrees, under the 34-degree corner angle. That is a bend
+// a curve rounds inside the band, not a corner: by default (the wide angle
+// must reach the whole corner angle) none is found; with half the angle, as
+// before, the apex was one. A true 40-degree turn is found either way.
+TEST(CornerBreaks, ABumpThatTurnsLessThanTheCornerAngleOnWideChordsIsNoCorner) {
+  std::vector<Eigen::Vector3d> bump;
+  for (int i = -40; i <= 40; ++i) {
+    const double x = 0.025 * i;
+    bump.emplace_back(x, std::max(0.0, 3.0 * kToleranceMm * (1.0 - std::abs(x) / 0.05)), 0.0);
+  }
+  const std::size_t apex = 40;
+  ASSERT_NEAR(bump[apex].y(), 0.03, 1e-12);
+  CornerBreakOptions half;
+  half.wide_angle_fraction = 0.5;
+  EXPECT_EQ(IdentifyCornerBreaks(bump, {}, kToleranceMm, CornerBreakOptions()).size(), 2u);
+  EXPECT_EQ(IdentifyCornerBreaks(bump, {}, kToleranceMm, half),
+            (std::vector<std::size_t>{0, apex, bump.size() - 1}));
+  std::vector<Eigen::Vector3d> turn;
+  const Eigen::Vector3d d(std::cos(40.0 * M_PI / 180.0), std::sin(40.0 * M_PI / 180.0), 0.0);
+  for (int i = 0; i <= 40; ++i) turn.emplace_back(0.025 * i, 0.0, 0.0);
+  for (int i = 1; i <= 40; ++i) turn.push_back(turn[40] + 0.025 * i * d);
+  for (const CornerBreakOptions& o : {CornerBreakOptions(), half}) {
+    EXPECT_EQ(IdentifyCornerBreaks(turn, {}, kToleranceMm, o),
+              (std::vector<std::size_t>{0, 40, turn.size() - 1}));
+  }
 }
 
 }  // namespace
