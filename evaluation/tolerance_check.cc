@@ -7,6 +7,7 @@
 
 #include "geometry/curve_distance_query.h"
 #include "geometry/curve_polyline_bound.h"
+#include "geometry/curve_progress.h"
 
 namespace tpfit {
 namespace {
@@ -15,6 +16,8 @@ namespace {
 constexpr int kPieceWindow = 2;
 // The certificate's (b) maximum is proven to within this (mm).
 constexpr double kPathResolutionMm = 1e-6;
+// Tangent samples per knot span of the backwards check.
+constexpr int kProgressSamplesPerSpan = 16;
 
 }  // namespace
 
@@ -70,6 +73,7 @@ void CheckPathInsideBand(const std::vector<BSplineCurve>& curves,
   check->path_violations = 0;
   check->path_max_deviation_mm = 0.0;
   check->worst_curve = 0;
+  check->backward_curves = 0;
   if (points.empty() || curves.empty()) return;
   const PolylineDistanceField field(points);
   CurvePolylineBoundOptions options;
@@ -83,6 +87,13 @@ void CheckPathInsideBand(const std::vector<BSplineCurve>& curves,
     if (b.upper_bound_mm > check->path_max_deviation_mm) {
       check->path_max_deviation_mm = b.upper_bound_mm;
       check->worst_curve = k;
+    }
+    // Within the band every curve point has a segment within the tolerance;
+    // outside it the curve is a violation already, and a point with no
+    // segment near counts as running backwards too.
+    if (FirstBackwardParameter(curves[k], field, tolerance_mm * (1.0 + 1e-9) + 1e-12,
+                               kProgressSamplesPerSpan)) {
+      ++check->backward_curves;
     }
   }
 }
@@ -106,6 +117,7 @@ void MergeToleranceCheck(const ToleranceCheck& part, ToleranceCheck* total) {
   }
   total->curves_checked += part.curves_checked;
   total->path_violations += part.path_violations;
+  total->backward_curves += part.backward_curves;
   total->tolerance_mm = std::max(total->tolerance_mm, part.tolerance_mm);
 }
 

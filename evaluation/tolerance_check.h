@@ -32,6 +32,11 @@ struct ToleranceCheck {
   std::size_t path_violations = 0;
   double path_max_deviation_mm = 0.0;  // upper bound of max distance, over all curves
   std::size_t worst_curve = 0;         // index into the checked curves
+  // Output curves that somewhere run backwards against the input polyline
+  // (geometry/curve_progress.h, 16 tangent samples a knot span): a loop
+  // inside the band that re-cuts a stretch the program crossed once. Reported
+  // beside the band, not part of passed(): the band itself holds there.
+  std::size_t backward_curves = 0;
   bool passed() const { return violations == 0 && path_violations == 0; }
 };
 
@@ -44,7 +49,7 @@ ToleranceCheck CheckTolerance(const std::vector<BSplineCurve>& curves,
                               const std::vector<Eigen::Vector3d>& points, double tolerance_mm,
                               std::vector<double>* deviations = nullptr);
 
-// Direction (b) alone: fills the path_* fields of `check`.
+// Direction (b) alone: fills the path_* fields and backward_curves of `check`.
 void CheckPathInsideBand(const std::vector<BSplineCurve>& curves,
                          const std::vector<Eigen::Vector3d>& points, double tolerance_mm,
                          ToleranceCheck* check);

@@ -42,6 +42,7 @@ const std::vector<Column>& Columns() {
       {"path_max_deviation_mm",
        [](const auto&, const auto& m) { return Num(m.check.path_max_deviation_mm); }},
       {"path_violations", [](const auto&, const auto& m) { return Count(m.check.path_violations); }},
+      {"backward_curves", [](const auto&, const auto& m) { return Count(m.check.backward_curves); }},
       {"rejected_points",
        [](const auto&, const auto& m) {
          return Count(m.fit.totals.smoothed_rejected_points + m.fit.totals.direct_rejected_points);

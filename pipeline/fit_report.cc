@@ -19,6 +19,7 @@ void WriteCheck(const ToleranceCheck& c, JsonWriter* w) {
   w->Field("curves_checked", c.curves_checked);
   w->Field("path_violations", c.path_violations);
   w->Field("path_max_deviation_mm", c.path_max_deviation_mm);
+  w->Field("backward_curves", c.backward_curves);
   w->EndObject();
 }
 
@@ -123,6 +124,8 @@ std::string FitSummaryMarkdown(const FitReportInput& r, const PathEvaluation& in
   Row(md, "mean deviation (mm)", "-", Number(r.total_check.mean_deviation_mm));
   Row(md, "tolerance violations: input points / output curves", "-",
       n(r.total_check.violations) + " / " + n(r.total_check.path_violations));
+  Row(md, "output curves running backwards inside the band", "-",
+      n(r.total_check.backward_curves));
   Row(md, "stations evaluated", n(a.num_points), n(b.num_points));
   Row(md, "shape corners (of which hard breaks)", n(a.num_corners) + " (" + n(a.num_hard_breaks) + ")",
       n(b.num_corners) + " (" + n(b.num_hard_breaks) + ")");

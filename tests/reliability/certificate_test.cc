@@ -137,5 +137,36 @@ TEST(Certificate, CheckToleranceCountsEveryPointOutsideTheBand) {
   EXPECT_EQ(one.worst_point, 25u);
 }
 
+// A curve that loops on the input line itself holds the band both ways and
+// is counted as running backwards; the polyline curve of the same points is
+// not, nor is a smooth curve that only leans inside the band.
+TEST(Certificate, ACurveLoopingInsideTheBandIsCountedAsRunningBackwards) {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i <= 20; ++i) points.emplace_back(0.5 * i, 0.0, 0.0);
+  BSplineCurve loop;
+  loop.degree = 3;
+  loop.control_points = {{0, 0, 0}, {4, 0, 0}, {6, 0, 0}, {2, 0, 0}, {8, 0, 0}, {10, 0, 0}};
+  loop.knots = {0, 0, 0, 0, 1.0 / 3, 2.0 / 3, 1, 1, 1, 1};
+  // Independently: x' < 0 somewhere on the loop.
+  bool goes_back = false;
+  Eigen::Vector3d d[2];
+  for (double u = 0.0; u <= 1.0; u += 1e-3) {
+    loop.EvaluateDerivatives(u, 1, d);
+    goes_back = goes_back || d[1].x() < 0.0;
+  }
+  ASSERT_TRUE(goes_back);
+  const ToleranceCheck looped = CheckTolerance({loop}, points, kToleranceMm);
+  EXPECT_TRUE(looped.passed());
+  EXPECT_EQ(looped.backward_curves, 1u);
+  const ToleranceCheck straight = CheckTolerance({PolylineCurve(points)}, points, kToleranceMm);
+  EXPECT_EQ(straight.backward_curves, 0u);
+  BSplineCurve lean = loop;
+  lean.control_points = {{0, 0, 0}, {2, 0.5 * kToleranceMm, 0}, {4, 0, 0}, {6, -0.5 * kToleranceMm, 0},
+                         {8, 0, 0}, {10, 0, 0}};
+  const ToleranceCheck leaning = CheckTolerance({lean}, points, kToleranceMm);
+  EXPECT_TRUE(leaning.passed());
+  EXPECT_EQ(leaning.backward_curves, 0u);
+}
+
 }  // namespace
 }  // namespace tpfit
