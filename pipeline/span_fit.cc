@@ -64,9 +64,13 @@ struct CurvatureCeiling {
 
 // The largest curvature of a cubic above its ceiling, sampled per knot span:
 // `*excess` the worst ratio curvature / ceiling, `*k_max` that curvature.
+// 32 samples a span: with 8, fits through stellabee's narrow height-field
+// Vs peaked between samples, and at 2 eps its output turned sharper than
+// its input (21.6 against 19.7 1/mm; 19.2 with 32, for the same blocks and
+// no measurable fit time on tiger at 0.001 mm).
 void SampledCurvatureExcess(const BSplineCurve& c, const CurvatureCeiling& ceiling,
                             double* excess, double* k_max) {
-  constexpr int kPerSpan = 8;
+  constexpr int kPerSpan = 32;
   const std::vector<double> b = c.Breakpoints();
   *excess = 0.0;
   *k_max = 0.0;

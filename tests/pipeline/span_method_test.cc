@@ -287,28 +287,37 @@ bool RunsBackwardsForTest(const BSplineCurve& c, const std::vector<Eigen::Vector
   return false;
 }
 
+// The G1 run of stellabee's raster finish (real CAM data, a quantised
+// height field) through `mark`, at most 60 moves either side of it; empty
+// when no run passes within 1 um.
+G1Run StellabeeRunThrough(const Eigen::Vector3d& mark) {
+  constexpr std::size_t window = 60;
+  Program program;
+  const Status read = ReadProgramFile(
+      std::string(TPFIT_DATA_DIR) + "/gcode/linuxcnc_stellabee_raster_finish_inch.ngc", &program);
+  CHECK(read.ok()) << read.message();
+  G1Run run;
+  for (const G1Run& r : program.toolpath.runs) {
+    for (std::size_t i = 0; i < r.points_mm.size(); ++i) {
+      if ((r.points_mm[i] - mark).norm() > 1e-3) continue;
+      const std::size_t a = i > window ? i - window : 0;
+      const std::size_t b = std::min(r.points_mm.size() - 1, i + window);
+      run.points_mm.assign(r.points_mm.begin() + a, r.points_mm.begin() + b + 1);
+      run.feed_mm_per_min.assign(r.feed_mm_per_min.begin() + a, r.feed_mm_per_min.begin() + b);
+    }
+  }
+  return run;
+}
+
 // Stellabee's raster over a quantised height field (real CAM data) near
 // 2 eps: in the whole file at 0.1019 mm a span fit went forward, back by
 // 0.38 mm and forward again inside the band where the input runs straight
 // on. Without the check some fit of this run loops so; with it no piece
 // runs backwards (by independent brute force) and the band holds both ways.
 TEST(SpanMethod, NoFittedPieceRunsBackwardsInsideTheBand) {
-  Program program;
-  const Status read = ReadProgramFile(
-      std::string(TPFIT_DATA_DIR) + "/gcode/linuxcnc_stellabee_raster_finish_inch.ngc", &program);
-  ASSERT_TRUE(read.ok()) << read.message();
   // The G1 run through (38.862, 7.5692, -5.45338) mm (34 points: arcs cut
-  // the raster line), at most 60 moves either side.
-  const Eigen::Vector3d mark(38.862, 7.5692, -5.45338);
-  G1Run run;
-  for (const G1Run& r : program.toolpath.runs) {
-    for (std::size_t i = 0; i < r.points_mm.size(); ++i) {
-      if ((r.points_mm[i] - mark).norm() > 1e-3) continue;
-      const std::size_t a = i > 60 ? i - 60 : 0, b = std::min(r.points_mm.size() - 1, i + 60);
-      run.points_mm.assign(r.points_mm.begin() + a, r.points_mm.begin() + b + 1);
-      run.feed_mm_per_min.assign(r.feed_mm_per_min.begin() + a, r.feed_mm_per_min.begin() + b);
-    }
-  }
+  // the raster line).
+  const G1Run run = StellabeeRunThrough(Eigen::Vector3d(38.862, 7.5692, -5.45338));
   ASSERT_GE(run.points_mm.size(), 20u);
   // Spline output (no chord share), at tolerances around 2 eps = 0.102 mm:
   // which of them makes a fit loop depends on the knots the search finds.
@@ -320,6 +329,10 @@ TEST(SpanMethod, NoFittedPieceRunsBackwardsInsideTheBand) {
       o.tolerance_mm = tolerance;
       o.spline_output = true;
       o.span.reject_backtracking = reject;
+      // The curvature ceiling also rejects most loops (they turn sharply):
+      // lifted here, so that the backtracking check alone stands guard.
+      o.span.max_curvature_ratio = 1e6;
+      o.span.max_curvature_ratio_below_run_max = 1e6;
       const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
       return FitRun(run, o, *fitter);
     };
