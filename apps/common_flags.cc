@@ -7,4 +7,6 @@ DEFINE_double(tolerance, 0.01,
 DEFINE_int32(threads, 0,
              "worker threads; 0 = all cores (results do not depend on it; fit, compare: "
              "spelling of --set threads)");
+DEFINE_bool(solver_warnings, false,
+            "print Ceres's routine step-failure warnings (Levenberg-Marquardt retries them)");
 DEFINE_bool(figures, true, "draw figures (PNG and SVG) with scripts/*.py and matplotlib");

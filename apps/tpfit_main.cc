@@ -11,6 +11,8 @@
 #include <string>
 
 #include "apps/command_registry.h"
+#include "apps/common_flags.h"
+#include "apps/log_filter.h"
 #include "experiments/fit_option_table.h"
 
 namespace tpfit::apps {
@@ -141,8 +143,14 @@ int main(int argc, char** argv) {
   int n = static_cast<int>(args.size());
   char** a = args.data();
   gflags::ParseCommandLineFlags(&n, &a, /*remove_flags=*/true);
-  FLAGS_logtostderr = true;
   google::InitGoogleLogging(argv[0]);
+  tpfit::apps::InstallLogFilter(FLAGS_solver_warnings);
   std::vector<std::string> positional(a + 1, a + n);
-  return it->second.run(positional);
+  const int code = it->second.run(positional);
+  if (const std::size_t n_suppressed = tpfit::apps::SuppressedSolverWarnings(); n_suppressed > 0) {
+    std::cerr << "tpfit: " << n_suppressed
+              << " Ceres step failures (retried with more damping) not shown; "
+                 "--solver_warnings shows them\n";
+  }
+  return code;
 }
