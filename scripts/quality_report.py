@@ -83,7 +83,14 @@ def fit(binary, path, tol, method, work):
     # The C2 rule of the paper on the stations of both paths (same detector
     # on both sides); knot jumps of the splines are a separate, analytic count.
     c2 = lambda e: e.get("num_c2_discontinuities", 0)
+    # Input G1 moves inside cubic pieces: the moves of the replaced runs less
+    # those kept in degree-1 pieces (G1 fallbacks and straight spans); runs
+    # passed through unchanged count as not covered.
+    pieces = json.load(open(os.path.join(work, "splines.json")))["pieces"]
+    replaced = sum(r["stats"]["input_points"] - 1 for r in d["runs"] if r["replaced"])
+    in_g1_pieces = sum(len(p["control_points"]) - 1 for p in pieces if p["degree"] == 1)
     return {
+        "cubic_move_share": (replaced - in_g1_pieces) / max(1, d["input_g1_moves"]),
         "spline_share": (subs - t["polyline_subsections"]) / subs,
         "line_share": t.get("line_subsections", 0) / subs,
         "moves_per_block": d["input_g1_moves"] / max(1, blocks),
@@ -125,7 +132,7 @@ def main():
                 rows.append(r)
                 print(name, label, method, r.get("error", ""), file=sys.stderr)
     keys = ["file", "eps_mm", "tol_label", "tol_mm", "method", "spline_share", "line_share",
-            "moves_per_block",
+            "cubic_move_share", "moves_per_block",
             "output_blocks", "control_points", "c2_in", "c2_out", "kmax_in", "kmax_out",
             "cycle_in", "cycle_out", "points_max_mm", "path_max_mm", "violations", "wall_s",
             "error"]
@@ -148,21 +155,24 @@ def main():
                 "by `tpfit fit --estimate_tolerance`; 2eps rows use max(0.01, 2 eps), and a file whose 2 eps is under "
                 "0.01 mm has one row per method. Fitted "
                 "share: subsections (span method: spans and halves) not left as G1 fallbacks, "
-                "of which the straight spans written as one move are given as lines. C2 breaks: "
+                "of which the straight spans written as one move are given as lines. Moves in "
+                "cubics: the input's G1 moves inside cubic pieces (runs passed through and G1 "
+                "pieces, lines included, count as not covered). C2 breaks: "
                 "the C2 rule on the stations, the same detector on both sides.\n\n")
-        f.write("| file | tol (mm) | method | fitted share (lines) | moves/block | C2 breaks in -> out "
+        f.write("| file | tol (mm) | method | fitted share (lines) | moves in cubics | moves/block "
+                "| C2 breaks in -> out "
                 "| max k in -> out (1/mm) | cycle in -> out (s) | CP | band max a / b (mm) | "
-                "fit wall (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n")
+                "fit wall (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             if "error" in r:
                 f.write("| %s | %s | %s | error: %s |\n" % (r["file"], g(r["tol_mm"]), r["method"],
                                                           r["error"]))
                 continue
             tol = g(r["tol_mm"]) + (" (2eps floor)" if "floor" in r["tol_label"] else "")
-            f.write("| %s | %s | %s | %.0f %% (%.0f %%) | %.2f | %d -> %d | %s -> %s | %s -> %s | %d | "
-                    "%s / %s | %.1f |\n" % (
+            f.write("| %s | %s | %s | %.0f %% (%.0f %%) | %.0f %% | %.2f | %d -> %d | %s -> %s | "
+                    "%s -> %s | %d | %s / %s | %.1f |\n" % (
                         r["file"], tol, r["method"], 100 * r["spline_share"],
-                        100 * r["line_share"],
+                        100 * r["line_share"], 100 * r["cubic_move_share"],
                         r["moves_per_block"], r["c2_in"], r["c2_out"], g(r["kmax_in"]),
                         g(r["kmax_out"]), g(r["cycle_in"], 5), g(r["cycle_out"], 5),
                         r["control_points"], g(r["points_max_mm"]), g(r["path_max_mm"]),
