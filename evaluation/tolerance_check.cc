@@ -16,8 +16,6 @@ namespace {
 constexpr int kPieceWindow = 2;
 // The certificate's (b) maximum is proven to within this (mm).
 constexpr double kPathResolutionMm = 1e-6;
-// Tangent samples per knot span of the backwards check.
-constexpr int kProgressSamplesPerSpan = 16;
 
 }  // namespace
 
@@ -91,8 +89,7 @@ void CheckPathInsideBand(const std::vector<BSplineCurve>& curves,
     // Within the band every curve point has a segment within the tolerance;
     // outside it the curve is a violation already, and a point with no
     // segment near counts as running backwards too.
-    if (FirstBackwardParameter(curves[k], field, tolerance_mm * (1.0 + 1e-9) + 1e-12,
-                               kProgressSamplesPerSpan)) {
+    if (FirstBackwardParameter(curves[k], field, tolerance_mm)) {
       ++check->backward_curves;
     }
   }

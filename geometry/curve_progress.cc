@@ -7,10 +7,11 @@
 namespace tpfit {
 
 std::optional<double> FirstBackwardParameter(const BSplineCurve& curve,
-                                             const PolylineDistanceField& field,
-                                             double radius_mm, int samples_per_span) {
+                                             const PolylineDistanceField& field, double band_mm,
+                                             int samples_per_span) {
   CHECK_GE(samples_per_span, 1);
   if (field.NumPoints() < 2) return std::nullopt;
+  const double radius_mm = band_mm * (1.0 + 1e-9) + 1e-12;
   const std::vector<double> breaks = curve.Breakpoints();
   Eigen::Vector3d d[2];
   for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {

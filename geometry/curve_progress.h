@@ -20,11 +20,17 @@
 
 namespace tpfit {
 
+// Tangent samples per knot span that the pipeline and the certificate use:
+// a loop inside the band turns half a turn over a good part of a knot span.
+constexpr int kProgressSamplesPerSpan = 16;
+
 // The first sampled parameter at which `curve` runs against the polyline of
-// `field`, or nullopt when it runs forward at every sample. A polyline of
+// `field`, or nullopt when it runs forward at every sample. The segments
+// searched are those within `band_mm` of the point (widened by a rounding
+// allowance: a curve proven inside the band has one there). A polyline of
 // one point has no direction: nullopt.
 std::optional<double> FirstBackwardParameter(const BSplineCurve& curve,
-                                             const PolylineDistanceField& field,
-                                             double radius_mm, int samples_per_span);
+                                             const PolylineDistanceField& field, double band_mm,
+                                             int samples_per_span = kProgressSamplesPerSpan);
 
 }  // namespace tpfit

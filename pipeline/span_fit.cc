@@ -17,10 +17,6 @@
 namespace tpfit {
 namespace {
 
-// Tangent samples per knot span of the backtracking check: a loop inside
-// the band turns half a turn, over a good part of a knot interval.
-constexpr int kProgressSamplesPerSpan = 16;
-
 // The discrete curvature 2 sin(theta_i) / |P_{i+1} - P_{i-1}| of the
 // polyline at vertex i of p (the evaluation's estimator of a G01 path); 0 at
 // an end, which has no turn.
@@ -180,12 +176,9 @@ struct RangeFitter {
       ceiling.corners.push_back(
           {all[b], zone * (all[b] - all[b - 1]).norm(), VertexCurvature(all, b)});
     }
-    // The band is proven, so every curve point has a segment within the
-    // tolerance; the search radius only absorbs rounding.
-    const double along_radius = tolerance * (1.0 + 1e-9) + 1e-12;
     const auto runs_back = [&](const BSplineCurve& c) {
       return options.span.reject_backtracking &&
-             FirstBackwardParameter(c, field, along_radius, kProgressSamplesPerSpan).has_value();
+             FirstBackwardParameter(c, field, tolerance).has_value();
     };
     if (runs_back(fit.curve)) {
       *why = "runs backwards inside the band";

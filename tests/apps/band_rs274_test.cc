@@ -17,9 +17,12 @@
 #include <vector>
 
 #include "tests/io/rs274_canon_support.h"
+#include "tests/apps/command_test_support.h"
 
 namespace tpfit {
 namespace {
+
+using tpfit::test::ReadAll;
 
 namespace fs = std::filesystem;
 
@@ -27,13 +30,6 @@ constexpr double kToleranceMm = 0.01;
 constexpr int kSamplesPerMove = 8;
 // rs274 prints 4 decimals (mm programs): half a unit on three axes.
 constexpr double kCanonRoundingMm = 0.866e-4;
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct Segment {
   Eigen::Vector3d a, b;

@@ -14,14 +14,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/apps/command_test_support.h"
+
 namespace {
 
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using tpfit::test::ReadAll;
 
 std::vector<std::string> Split(const std::string& line, char sep) {
   std::vector<std::string> parts;

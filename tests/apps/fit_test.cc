@@ -17,18 +17,15 @@
 #include "geometry/bspline_curve.h"
 #include "geometry/curve_distance_query.h"
 #include "tests/io/rs274_canon_support.h"
+#include "tests/apps/command_test_support.h"
 
 namespace tpfit {
 namespace {
 
-constexpr double kTolerance = 0.01;  // mm
+using tpfit::test::ReadAll;
+const auto& RunTpfit = tpfit::test::RunTpfitCommand;
 
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+constexpr double kTolerance = 0.01;  // mm
 
 std::filesystem::path FreshDirectory(const std::string& name) {
   const std::filesystem::path dir =
@@ -36,12 +33,6 @@ std::filesystem::path FreshDirectory(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
-}
-
-int RunTpfit(const std::string& args, const std::filesystem::path& log) {
-  const std::string command = std::string(TPFIT_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(command.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
 std::vector<std::string> Lines(const std::string& text) {

@@ -12,14 +12,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/apps/command_test_support.h"
+
 namespace {
 
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using tpfit::test::ReadAll;
 
 std::filesystem::path FreshDirectory(const std::string& name) {
   const std::filesystem::path dir =

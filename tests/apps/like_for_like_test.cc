@@ -17,7 +17,11 @@
 
 #include <unistd.h>
 
+#include "tests/apps/command_test_support.h"
+
 namespace {
+
+using tpfit::test::ReadAll;
 
 constexpr double kRadiusMm = 5.0;
 constexpr double kSpacingMm = 0.2;
@@ -27,13 +31,6 @@ constexpr double kSpacingMm = 0.2;
 // as short as 0.05 mm at span ends, where 4 decimals weigh most.
 constexpr double kMeanRelTol = 0.01;
 constexpr double kMedianRelTol = 0.01;
-
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A number field of the "total" object of a summary.json (or a top-level one).
 double Field(const std::string& json, const std::string& name, bool in_total) {

@@ -13,21 +13,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/apps/command_test_support.h"
+
 namespace {
 
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using tpfit::test::ReadAll;
 
 int RunTpfit(const std::string& args, const std::filesystem::path& log_path, std::string* log) {
-  const std::string command =
-      std::string(TPFIT_BINARY) + " " + args + " > " + log_path.string() + " 2>&1";
-  const int raw = std::system(command.c_str());
+  const int code = tpfit::test::RunTpfitCommand(args, log_path);
   *log = ReadAll(log_path);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return code;
 }
 
 TEST(SolverWarnings, StepFailuresAreCountedNotPrintedUnlessAsked) {

@@ -12,6 +12,8 @@
 
 #include <unistd.h>
 
+#include "tests/apps/command_test_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -24,12 +26,7 @@ std::string Slurp(const fs::path& path) {
 }
 
 // Runs `tpfit <args>`, output in `log`; returns the exit status.
-int Tpfit(const std::string& args, const fs::path& log) {
-  const std::string command =
-      std::string(TPFIT_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+const auto& Tpfit = tpfit::test::RunTpfitCommand;
 
 class SweepCommand : public ::testing::Test {
  protected:
