@@ -24,7 +24,8 @@
 #include "pipeline/streaming_fit.h"
 
 DEFINE_string(o, "", "fit: the fitted G-code file to write");
-DEFINE_string(dialect, "g1", "fit: output dialect: g1 | sinumerik | fanuc | linuxcnc");
+DEFINE_string(dialect, "g1",
+              "fit: output dialect: g1 | sinumerik | sinumerik_poly | fanuc | linuxcnc");
 DEFINE_int32(decimals, -1, "fit: coordinate decimals; -1: 4 for mm programs, 6 for inch");
 DEFINE_bool(allow_violations, false,
             "fit: write the output even when points lie outside the tolerance (marked)");
@@ -57,7 +58,8 @@ int Fail(const Status& s) { return apps::Fail(kVerb, s); }
 // The certificate as comment lines for the output's header; Sinumerik
 // comments are `;` to the end of the line, the others `( )`.
 std::vector<std::string> HeaderComments(const FitReportInput& r, SplineDialect dialect) {
-  const bool semicolon = dialect == SplineDialect::kSinumerik;
+  const bool semicolon =
+      dialect == SplineDialect::kSinumerik || dialect == SplineDialect::kSinumerikPoly;
   const char* open = semicolon ? "; " : "(";
   const char* close = semicolon ? "" : ")";
   char buf[600];
@@ -164,9 +166,10 @@ int RunFit(const std::vector<std::string>& args) {
   }
   dialect_options.fanuc_ai_contour = FLAGS_fanuc_ai_contour;
   // Dialects that print every cubic as a spline take no chord share.
-  if (dialect == SplineDialect::kSinumerik || dialect == SplineDialect::kFanuc) {
+  if (dialect == SplineDialect::kSinumerik || dialect == SplineDialect::kSinumerikPoly ||
+      dialect == SplineDialect::kFanuc) {
     options.spline_output = true;
-    options.printing_error_mm = 2.0 * ControlPointPrintingErrorMm(dialect_options.format);
+    options.printing_error_mm = 2.0 * SplinePrintingErrorMm(dialect, dialect_options.format);
     // The printing error depends on the file's units and the decimals.
     if (Status s = ValidateFitOptions(options); !s.ok()) return Fail(s);
   }
@@ -259,7 +262,7 @@ int RunFit(const std::vector<std::string>& args) {
 
 TPFIT_REGISTER_COMMAND({"fit",
                         "tpfit fit FILE --tolerance MM -o OUT [--out DIR] [--dialect g1|sinumerik|"
-                        "fanuc|linuxcnc] [--set key=value,...] [--allow_violations]",
+                        "sinumerik_poly|fanuc|linuxcnc] [--set key=value,...] [--allow_violations]",
                         "fit G1 runs with tolerance-banded cubic B-splines (the paper's pipeline)",
                         RunFit});
 

@@ -7,6 +7,7 @@
 #include "io/dialects/g1_dialect.h"
 #include "io/dialects/number_format.h"
 #include "io/dialects/run_format.h"
+#include "io/dialects/sinumerik_poly_dialect.h"
 #include "pipeline/subsection_fit.h"
 
 namespace tpfit {
@@ -50,7 +51,10 @@ BSplineCurve PrintedSpline(BSplineCurve curve, const GcodeFormat& format) {
 
 }  // namespace
 
-double ControlPointPrintingErrorMm(const GcodeFormat& format) { return PrintingErrorMm(format); }
+double SplinePrintingErrorMm(SplineDialect dialect, const GcodeFormat& format) {
+  const double point = PrintingErrorMm(format);
+  return dialect == SplineDialect::kSinumerikPoly ? kSinumerikPolyRoundingFactor * point : point;
+}
 
 Status MakeDialectOptions(const Program& program, const FitPipelineOptions& options,
                           SplineDialect dialect, int coordinate_decimals,
@@ -113,6 +117,8 @@ Status BuildRunOutput(const Program& program, std::size_t run_index, const RunFi
       if (polyline || printed_as_g1) {
         out->output_geometry.push_back(
             PrintedChords(c, dialect_for_run.g1, dialect_for_run.format));
+      } else if (dialect_for_run.dialect == SplineDialect::kSinumerikPoly) {
+        out->output_geometry.push_back(PrintedSinumerikPolyCurve(c, dialect_for_run.format));
       } else {
         out->output_geometry.push_back(PrintedSpline(c, dialect_for_run.format));
       }
@@ -136,9 +142,12 @@ std::size_t CountMotionLines(const std::vector<std::string>& lines) {
       if (depth > 0) continue;
       const char u = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
       const char next = line[i + 1];
-      if ((u == 'X' || u == 'Y' || u == 'Z') &&
-          (std::isdigit(static_cast<unsigned char>(next)) || next == '-' || next == '+' ||
-           next == '.')) {
+      const bool axis_word = (u == 'X' || u == 'Y' || u == 'Z') &&
+                             (std::isdigit(static_cast<unsigned char>(next)) || next == '-' ||
+                              next == '+' || next == '.');
+      const bool polynomial = u == 'P' && std::toupper(static_cast<unsigned char>(next)) == 'O' &&
+                              i + 2 < line.size() && line[i + 2] == '[';
+      if (axis_word || polynomial) {
         ++n;
         break;
       }

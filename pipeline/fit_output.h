@@ -27,11 +27,13 @@ struct RunOutput {
                                         SplineDialect dialect, int coordinate_decimals,
                                         SplineDialectOptions* out);
 
-// Largest distance printing moves a point (mm): half a unit of the last
-// decimal on each axis. A spline moves by at most this too (its basis
-// functions sum to one); in another unit system a run may round coarser,
-// hence callers keep a margin.
-double ControlPointPrintingErrorMm(const GcodeFormat& format);
+// Largest distance printing moves a point of a spline written in `dialect`
+// (mm): half a unit of the last decimal on each axis for a point, and for
+// the control points of a BSPLINE or NURBS block (its basis functions sum
+// to one); sinumerik_poly rounds end points and coefficients, at most
+// kSinumerikPolyRoundingFactor times that. In another unit system a run may
+// round coarser, hence callers keep a margin.
+double SplinePrintingErrorMm(SplineDialect dialect, const GcodeFormat& format);
 
 // Whether a fitted run replaces its G1 blocks: it has at least one fitted
 // piece (a spline of degree >= 2, any fitter's, or a straight span written
@@ -39,8 +41,9 @@ double ControlPointPrintingErrorMm(const GcodeFormat& format);
 // Otherwise it passes through unchanged.
 bool ShouldReplaceRun(const RunFitResult& fit, const G1Run& run, int min_run_moves);
 
-// Lines of written G-code that command motion: an axis word X, Y or Z
-// outside comments (a BSPLINE control point, a G1 move, a NURBS block).
+// Lines of written G-code that command motion: an axis word X, Y or Z, or
+// a polynomial PO[X], PO[Y] or PO[Z], outside comments (a BSPLINE control
+// point, a POLY span, a G1 move, a NURBS block).
 std::size_t CountMotionLines(const std::vector<std::string>& lines);
 
 // Writes the pieces of run `run_index`; polyline pieces (degree 1) always go

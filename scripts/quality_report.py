@@ -3,7 +3,9 @@
 path better than its input). For each FILE it reads the CAM chordal tolerance
 eps back with `tpfit fit --estimate_tolerance`, fits at 0.01 mm and at
 max(0.01, 2 eps) with every method, in the sinumerik dialect (one block per
-control point: the blocks a controller must process), and reads fit.json:
+control point: the blocks a controller must process), and again in the
+sinumerik_poly dialect (one POLY block per knot span) for its block count and
+band, and reads fit.json:
 spline share of subsections (fitted pieces: cubics, and straight spans
 written as one move, whose share is given too), input G1 moves per output
 motion block, C2
@@ -59,9 +61,27 @@ def motion_blocks(path):
     with open(path, errors="replace") as f:
         for line in f:
             code = re.sub(r"\(.*?\)|;.*", "", line).strip().upper()
-            if re.search(r"[XYZ]\s*[-+.0-9]", code) or code.startswith("BSPLINE"):
+            if re.search(r"[XYZ]\s*[-+.0-9]|PO\[", code) or code.startswith("BSPLINE"):
                 n += 1
     return n
+
+
+def poly_fit(binary, path, tol, method, work):
+    """Block count and band of the same fit written in the sinumerik_poly dialect."""
+    os.makedirs(work, exist_ok=True)
+    out_nc = os.path.join(work, "fitted_poly.nc")
+    r = subprocess.run([binary, "fit", path, "--tolerance", "%.6g" % tol, "-o", out_nc,
+                        "--dialect", "sinumerik_poly", "--out", work, "--figures=false",
+                        "--set", "method=" + method], capture_output=True, text=True)
+    if r.returncode != 0:
+        return {"poly_error": r.stderr.strip().splitlines()[-1] if r.stderr else "rc %d" % r.returncode}
+    d = json.load(open(os.path.join(work, "fit.json")))
+    blocks = motion_blocks(out_nc)
+    c = d["certificate"]
+    return {"poly_blocks": blocks,
+            "poly_moves_per_block": d["input_g1_moves"] / max(1, blocks),
+            "poly_band_mm": max(c["max_deviation_mm"], c["path_max_deviation_mm"]),
+            "poly_violations": c["violations"] + c["path_violations"]}
 
 
 def fit(binary, path, tol, method, work):
@@ -127,13 +147,16 @@ def main():
             for method in METHODS:
                 work = os.path.join(out_dir, "work", "%s_%s_%s" % (name, label, method))
                 r = fit(binary, path, tol, method, work)
+                if "error" not in r:
+                    r.update(poly_fit(binary, path, tol, method, work + "_poly"))
                 r.update({"file": name, "eps_mm": eps, "tol_label": label, "tol_mm": tol,
                           "method": method})
                 rows.append(r)
                 print(name, label, method, r.get("error", ""), file=sys.stderr)
     keys = ["file", "eps_mm", "tol_label", "tol_mm", "method", "spline_share", "line_share",
             "cubic_move_share", "moves_per_block",
-            "output_blocks", "control_points", "c2_in", "c2_out", "kmax_in", "kmax_out",
+            "output_blocks", "poly_moves_per_block", "poly_blocks", "poly_band_mm",
+            "poly_violations", "poly_error", "control_points", "c2_in", "c2_out", "kmax_in", "kmax_out",
             "cycle_in", "cycle_out", "points_max_mm", "path_max_mm", "violations", "wall_s",
             "error"]
     with open(os.path.join(out_dir, "quality.csv"), "w", newline="") as f:
@@ -157,9 +180,13 @@ def main():
                 "share: subsections (span method: spans and halves) not left as G1 fallbacks, "
                 "of which the straight spans written as one move are given as lines. Moves in "
                 "cubics: the input's G1 moves inside cubic pieces (runs passed through and G1 "
-                "pieces, lines included, count as not covered). C2 breaks: "
+                "pieces, lines included, count as not covered). Moves/block: input G1 moves per "
+                "motion block of the program written in the sinumerik dialect (BSPLINE: a block per "
+                "control point) and, after the slash, of the same fit written in sinumerik_poly "
+                "(POLY: a block per knot span; its own run, band checked on its printed program). "
+                "C2 breaks: "
                 "the C2 rule on the stations, the same detector on both sides.\n\n")
-        f.write("| file | tol (mm) | method | fitted share (lines) | moves in cubics | moves/block "
+        f.write("| file | tol (mm) | method | fitted share (lines) | moves in cubics | moves/block BSPLINE / POLY "
                 "| C2 breaks in -> out "
                 "| max k in -> out (1/mm) | cycle in -> out (s) | CP | band max a / b (mm) | "
                 "fit wall (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
@@ -169,11 +196,15 @@ def main():
                                                           r["error"]))
                 continue
             tol = g(r["tol_mm"]) + (" (2eps floor)" if "floor" in r["tol_label"] else "")
-            f.write("| %s | %s | %s | %.0f %% (%.0f %%) | %.0f %% | %.2f | %d -> %d | %s -> %s | "
+            poly = ("%.2f" % r["poly_moves_per_block"] if "poly_moves_per_block" in r
+                    else "error")
+            if r.get("poly_violations"):
+                poly += " (%d outside)" % r["poly_violations"]
+            f.write("| %s | %s | %s | %.0f %% (%.0f %%) | %.0f %% | %.2f / %s | %d -> %d | %s -> %s | "
                     "%s -> %s | %d | %s / %s | %.1f |\n" % (
                         r["file"], tol, r["method"], 100 * r["spline_share"],
                         100 * r["line_share"], 100 * r["cubic_move_share"],
-                        r["moves_per_block"], r["c2_in"], r["c2_out"], g(r["kmax_in"]),
+                        r["moves_per_block"], poly, r["c2_in"], r["c2_out"], g(r["kmax_in"]),
                         g(r["kmax_out"]), g(r["cycle_in"], 5), g(r["cycle_out"], 5),
                         r["control_points"], g(r["points_max_mm"]), g(r["path_max_mm"]),
                         r["wall_s"]))

@@ -4,6 +4,7 @@
 
 #include "io/dialects/fanuc_dialect.h"
 #include "io/dialects/sinumerik_dialect.h"
+#include "io/dialects/sinumerik_poly_dialect.h"
 
 namespace tpfit {
 namespace {
@@ -15,6 +16,7 @@ struct DialectName {
 constexpr DialectName kDialectNames[] = {
     {SplineDialect::kG1, "g1"},
     {SplineDialect::kSinumerik, "sinumerik"},
+    {SplineDialect::kSinumerikPoly, "sinumerik_poly"},
     {SplineDialect::kFanuc, "fanuc"},
     {SplineDialect::kLinuxCnc, "linuxcnc"},
 };
@@ -30,6 +32,10 @@ Status CheckPiece(const SplinePiece& piece, std::size_t index, SplineDialect dia
   const int p = piece.curve.degree;
   if (dialect == SplineDialect::kSinumerik && p != 2 && p != 3) {
     return Status::InvalidInput(where + "sinumerik BSPLINE needs degree 2 or 3, got " +
+                                std::to_string(p));
+  }
+  if (dialect == SplineDialect::kSinumerikPoly && p != 2 && p != 3) {
+    return Status::InvalidInput(where + "sinumerik POLY pieces need degree 2 or 3, got " +
                                 std::to_string(p));
   }
   if (dialect == SplineDialect::kFanuc && p > 3) {
@@ -48,7 +54,7 @@ Status ParseSplineDialect(const std::string& name, SplineDialect* dialect) {
     }
   }
   return Status::InvalidInput("unknown dialect '" + name +
-                              "' (expected g1, sinumerik, fanuc or linuxcnc)");
+                              "' (expected g1, sinumerik, sinumerik_poly, fanuc or linuxcnc)");
 }
 
 const char* SplineDialectName(SplineDialect dialect) {
@@ -77,6 +83,9 @@ Status WriteSplineDialect(const std::vector<SplinePiece>& pieces,
       break;
     case SplineDialect::kSinumerik:
       out = WriteSinumerikBSpline(pieces, options.format);
+      break;
+    case SplineDialect::kSinumerikPoly:
+      out = WriteSinumerikPoly(pieces, options.format);
       break;
     case SplineDialect::kFanuc:
       out = WriteFanucNurbs(pieces, options.format, options.restore_g1_mode);

@@ -54,7 +54,8 @@ TEST(SplineDialect, FanucGroupIsInAiContourModeUnlessTurnedOff) {
 }
 
 TEST(SplineDialect, NamesParseBackAndUnknownNamesFail) {
-  for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik, SplineDialect::kFanuc,
+  for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik,
+                                SplineDialect::kSinumerikPoly, SplineDialect::kFanuc,
                                 SplineDialect::kLinuxCnc}) {
     SplineDialect parsed = SplineDialect::kG1;
     ASSERT_TRUE(ParseSplineDialect(SplineDialectName(d), &parsed).ok()) << SplineDialectName(d);
@@ -72,6 +73,7 @@ TEST(SplineDialect, EachDialectWritesItsOwnSyntax) {
   const std::vector<std::pair<SplineDialect, std::string>> expected = {
       {SplineDialect::kG1, "G1 X"},
       {SplineDialect::kSinumerik, "BSPLINE SD=3 X"},
+      {SplineDialect::kSinumerikPoly, "POLY PO[X]=("},
       {SplineDialect::kFanuc, "G06.2 P4 K0. X0. Y0. Z-1.5 R1. F1000."},
       {SplineDialect::kLinuxCnc, "G5.2 X4. Y9. P1 L4 F1000."}};
   for (const auto& [dialect, start] : expected) {
@@ -97,10 +99,12 @@ TEST(SplineDialect, InvalidPiecesAndOptionsAreReported) {
   linear.degree = 1;
   linear.knots = {0, 0, 1, 1};
   linear.control_points = {{0, 0, 0}, {1, 0, 0}};
-  options.dialect = SplineDialect::kSinumerik;
-  s = WriteSplineDialect({{linear, 100.0}}, options, &lines);
-  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
-  EXPECT_NE(s.message().find("degree 2 or 3"), std::string::npos) << s.message();
+  for (const SplineDialect d : {SplineDialect::kSinumerik, SplineDialect::kSinumerikPoly}) {
+    options.dialect = d;
+    s = WriteSplineDialect({{linear, 100.0}}, options, &lines);
+    EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
+    EXPECT_NE(s.message().find("degree 2 or 3"), std::string::npos) << s.message();
+  }
 
   options.dialect = SplineDialect::kG1;
   options.format.coordinate_decimals = 40;

@@ -47,8 +47,10 @@ TEST(ShouldReplaceRun, NeedsASplinePieceOfAnyDegreeAndEnoughMoves) {
 TEST(CountMotionLines, CountsAxisWordsOutsideComments) {
   const std::vector<std::string> lines = {
       "G1 X1.5 Y2 F100", "BSPLINE SD=3 X0.75 Y0.001 Z0. PL=2.2", "X-1 Y2 Z0. PL=0.",
-      "G1", "(X1 is a comment)", "; Z5 too", "G05.1 Q1", "N10 G06.2 P3 K0. Z.5", "M2"};
-  EXPECT_EQ(CountMotionLines(lines), 4u);
+      "G1", "(X1 is a comment)", "; Z5 too", "G05.1 Q1", "N10 G06.2 P3 K0. Z.5", "M2",
+      "POLY PO[X]=(1.,0.2,0.1) PO[Y]=(2.,0.3) PO[Z]=(0.5,0.01)", "po[y]=(2.5,0.1)",
+      "; PO[X]=(1.,2.)", "PL=0.5"};
+  EXPECT_EQ(CountMotionLines(lines), 6u);
 }
 
 // A straight span written as one move is a fit too: the run is replaced.

@@ -113,7 +113,8 @@ void ExpectInsideBothWays(const BandOutcome& o, double tolerance_mm, const std::
 TEST(TwoSidedBand, ReproductionSlicesStayInsideBothWays) {
   for (const char* name : {"cameo_long_move_slice.nc", "carbidecreate_vcarve_slice.nc"}) {
     const Program program = Read(fs::path(TPFIT_TEST_DATA_DIR) / "band" / name);
-    for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik}) {
+    for (const SplineDialect d :
+         {SplineDialect::kG1, SplineDialect::kSinumerik, SplineDialect::kSinumerikPoly}) {
       // The default (span) method here, which may keep these V-carve and
       // relief moves as G1 at 0.01 mm (below the files' CAM tolerance); the
       // paper method below, which replaces them.
@@ -161,7 +162,8 @@ Program LongSegmentProgram() {
 TEST(TwoSidedBand, ALongMoveBetweenDenseArcsStaysInside) {
   const Program program = LongSegmentProgram();
   for (double tol : {0.01, 0.001}) {
-    for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik}) {
+    for (const SplineDialect d :
+         {SplineDialect::kG1, SplineDialect::kSinumerik, SplineDialect::kSinumerikPoly}) {
       const BandOutcome o = FitAndMeasure(program, tol, d);
       // At 0.01 mm the arcs (0.0019 mm chord sagitta) have room to be
       // splines; at 0.001 mm a smooth curve cannot stay that close to the
@@ -174,7 +176,7 @@ TEST(TwoSidedBand, ALongMoveBetweenDenseArcsStaysInside) {
   }
 }
 
-// Every corpus file at 0.01 and 0.001 mm, g1 and sinumerik dialects; one
+// Every corpus file at 0.01 and 0.001 mm, g1 and both sinumerik dialects; one
 // test per file and tolerance, so that the largest files' two halves run
 // side by side.
 class CorpusBand : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
@@ -183,7 +185,8 @@ TEST_P(CorpusBand, BothMaximaWithinTheTolerance) {
   const auto& [name, tol] = GetParam();
   const Program program = Read(fs::path(TPFIT_DATA_DIR) / "gcode" / name);
   const ToolPathFitResult fit = FitToolPath(program.toolpath, Options(tol));
-  for (const SplineDialect d : {SplineDialect::kG1, SplineDialect::kSinumerik}) {
+  for (const SplineDialect d :
+       {SplineDialect::kG1, SplineDialect::kSinumerik, SplineDialect::kSinumerikPoly}) {
     const BandOutcome o = Measure(program, fit, tol, d);
     ExpectInsideBothWays(o, tol, name + " at " + std::to_string(tol) + " " + SplineDialectName(d));
   }
