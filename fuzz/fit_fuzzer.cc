@@ -35,9 +35,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // geometry (and its certificate) is exercised.
   constexpr tpfit::SplineDialect kDialects[] = {
       tpfit::SplineDialect::kG1, tpfit::SplineDialect::kLinuxCnc,
-      tpfit::SplineDialect::kSinumerik, tpfit::SplineDialect::kFanuc};
+      tpfit::SplineDialect::kSinumerik, tpfit::SplineDialect::kSinumerikPoly,
+      tpfit::SplineDialect::kFanuc};
+  constexpr std::size_t kNumDialects = sizeof(kDialects) / sizeof(kDialects[0]);
   tpfit::SplineDialectOptions dialect;
-  if (!tpfit::MakeDialectOptions(program, options, kDialects[size % 4], kDecimals, &dialect)
+  if (!tpfit::MakeDialectOptions(program, options, kDialects[size % kNumDialects], kDecimals,
+                                 &dialect)
            .ok()) {
     return 0;
   }
