@@ -67,7 +67,8 @@ def motion_blocks(path):
 
 
 def poly_fit(binary, path, tol, method, work):
-    """Block count and band of the same fit written in the sinumerik_poly dialect."""
+    """Block count and band of the file fitted again with the same settings and written in
+    the sinumerik_poly dialect (its own run: the fit reserves that dialect's printing error)."""
     os.makedirs(work, exist_ok=True)
     out_nc = os.path.join(work, "fitted_poly.nc")
     r = subprocess.run([binary, "fit", path, "--tolerance", "%.6g" % tol, "-o", out_nc,
