@@ -278,6 +278,9 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
                       "span method: wide turning angle needed, fraction of abs_angle_rad"));
   t->push_back(Int(KEY_FIELD(span.max_splits), Closed(0, 30),
                    "span method: halvings of a span whose fit misses"));
+  t->push_back(Int(KEY_FIELD(span.max_splits_inside_band), Closed(0, 30),
+                   "span method: halvings while the fit is inside the band but too sharp or "
+                   "running backwards"));
   t->push_back(Int(KEY_FIELD(span.min_split_points), Closed(2, 1000000),
                    "span method: least points of each half"));
   t->push_back(Int(KEY_FIELD(span.knot_removal_trials), Closed(0, 1000),

@@ -71,9 +71,11 @@ bool ParseFitMethod(const std::string& name, FitMethod* out) {
 }
 
 bool SpanMethodOptions::IsValid(std::string* why) const {
-  if (max_splits < 0 || max_splits > 30 || min_split_points < 2 ||
+  if (max_splits < 0 || max_splits > 30 || max_splits_inside_band < 0 ||
+      max_splits_inside_band > 30 || min_split_points < 2 ||
       !(max_curvature_ratio > 0.0)) {
-    if (why != nullptr) *why = "span.max_splits must be in [0, 30], span.min_split_points >= 2, "
+    if (why != nullptr) *why = "span.max_splits and span.max_splits_inside_band must be in [0, 30], "
+                                     "span.min_split_points >= 2, "
                                      "span.max_curvature_ratio > 0";
     return false;
   }

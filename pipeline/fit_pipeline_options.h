@@ -67,6 +67,15 @@ struct SpanMethodOptions {
   // A span whose fit misses is halved at most this many levels deep before
   // its pieces stay G1 (count).
   int max_splits = 3;
+  // Deeper still, while the fit lies inside the band but is rejected for its
+  // shape (too sharp, or running backwards): halving frees the tangent at
+  // the cut and such halves are cheap to fit, whereas a span that misses
+  // the band keeps missing level after level (at 0.001 mm, depth 5 for
+  // every span cost mb31's first 25,000 lines 24 % more fit time, this rule
+  // 2 %). Measured at 2 eps, sinumerik_poly: insole 2.80 -> 3.00 moves per
+  // block; lhchips, flower, cameo, stellabee and tiger within 0.1 % (count;
+  // at most max_splits: no deeper than max_splits).
+  int max_splits_inside_band = 5;
   // Halves are made only while each keeps at least this many points (count).
   int min_split_points = 4;
   // A span fit is rejected when its max curvature exceeds this multiple of

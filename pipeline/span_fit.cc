@@ -117,10 +117,13 @@ struct RangeFitter {
   }
 
   // One C2 fit of points [a, b] inside the band, refined where it leaves it.
+  // `*inside_band` tells a rejection for its shape (inside the band) from
+  // one that misses the band or fails.
   std::optional<BSplineCurve> TryFit(std::size_t a, std::size_t b,
                                      const std::optional<Eigen::Vector3d>& start_tangent,
                                      const std::optional<Eigen::Vector3d>& end_tangent,
-                                     std::string* why) {
+                                     std::string* why, bool* inside_band) {
+    *inside_band = false;
     const std::vector<Eigen::Vector3d> points(plan.pre.reduced_points.begin() + a,
                                               plan.pre.reduced_points.begin() + b + 1);
     const double tolerance = options.FitToleranceMm();
@@ -180,6 +183,7 @@ struct RangeFitter {
       return options.span.reject_backtracking &&
              FirstBackwardParameter(c, field, tolerance).has_value();
     };
+    *inside_band = true;
     if (runs_back(fit.curve)) {
       *why = "runs backwards inside the band";
       ++out->stats.span_rejected_backtracking;
@@ -228,14 +232,17 @@ struct RangeFitter {
     }
     std::string why = "fewer than 3 points";
     if (b - a >= 2) {
-      std::optional<BSplineCurve> c = TryFit(a, b, start_tangent, end_tangent, &why);
+      bool inside_band = false;
+      std::optional<BSplineCurve> c = TryFit(a, b, start_tangent, end_tangent, &why, &inside_band);
       // The one-sided tangents at the span's own ends only help a free end
       // not to curl; where they are wrong (at a cusp) the fit without them.
       const bool own_start = a == span_first && start_tangent.has_value();
       const bool own_end = b == span_last && end_tangent.has_value();
       if (!c && (own_start || own_end)) {
+        bool retry_inside = false;
         c = TryFit(a, b, own_start ? std::nullopt : start_tangent,
-                   own_end ? std::nullopt : end_tangent, &why);
+                   own_end ? std::nullopt : end_tangent, &why, &retry_inside);
+        inside_band = inside_band || retry_inside;
       }
       if (c) {
         ++out->stats.cubic_subsections;
@@ -243,7 +250,10 @@ struct RangeFitter {
         return;
       }
       const std::size_t min_points = static_cast<std::size_t>(options.span.min_split_points);
-      if (depth < options.span.max_splits && b - a + 1 >= 2 * min_points) {
+      const int max_depth = inside_band ? std::max(options.span.max_splits,
+                                                   options.span.max_splits_inside_band)
+                                        : options.span.max_splits;
+      if (depth < max_depth && b - a + 1 >= 2 * min_points) {
         --out->stats.subsections;
         ++out->stats.soft_breaks;
         const std::size_t m = a + (b - a) / 2;

@@ -9,7 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -31,48 +31,39 @@ struct ReadBlock {
 
 int AxisIndex(char c) { return c == 'X' ? 0 : c == 'Y' ? 1 : 2; }
 
-// Reads "[POLY] {PO[A]=(e[,a2[,a3]]) | A<e>}... [PL=..] [F..]" lines up to "G1".
+// Reads "[POLY] {PO[A]=(e[,a2[,a3]]) | A<e>}... [PL=..] [F..]" lines up to "G1"
+// (space-separated words, as the manuals print them).
 std::vector<ReadBlock> ReadPoly(const std::vector<std::string>& lines) {
   std::vector<ReadBlock> out;
-  const std::regex token(R"(POLY|PO\[([XYZ])\]=\(([^)]*)\)|([XYZF])(-?[0-9.]+)|PL=([0-9.]+))");
   for (const std::string& line : lines) {
     if (line == "G1") break;
     ReadBlock b;
-    std::string rest = line;
-    for (std::sregex_iterator it(line.begin(), line.end(), token), end; it != end; ++it) {
-      const std::smatch& m = *it;
-      if (m.str(0) == "POLY") {
+    std::istringstream words(line);
+    for (std::string w; words >> w;) {
+      if (w == "POLY") {
         b.has_poly = true;
-      } else if (m[1].matched) {
-        const int a = AxisIndex(m.str(1)[0]);
+      } else if (w.rfind("PO[", 0) == 0 && w.size() > 7 && w.substr(4, 3) == "]=(" &&
+                 w.back() == ')') {
+        const int a = AxisIndex(w[3]);
         std::vector<double> v;
-        std::string list = m.str(2);
-        std::size_t start = 0;
-        while (start <= list.size()) {
-          const std::size_t comma = list.find(',', start);
-          v.push_back(std::stod(list.substr(start, comma - start)));
-          if (comma == std::string::npos) break;
-          start = comma + 1;
-        }
+        std::istringstream list(w.substr(7, w.size() - 8));
+        for (std::string item; std::getline(list, item, ',');) v.push_back(std::stod(item));
         EXPECT_GE(v.size(), 2u) << "PO[] without a coefficient: " << line;
         EXPECT_LE(v.size(), 3u) << "a cubic has two coefficients: " << line;
+        if (v.empty()) continue;
         b.end[a] = v[0];
         if (v.size() > 1) b.a2[a] = v[1];
         if (v.size() > 2) b.a3[a] = v[2];
-      } else if (m[3].matched) {
-        const char c = m.str(3)[0];
-        if (c == 'F') {
-          b.feed = std::stod(m.str(4));
-        } else {
-          b.end[AxisIndex(c)] = std::stod(m.str(4));
-        }
+      } else if (w.rfind("PL=", 0) == 0) {
+        b.pl = std::stod(w.substr(3));
+      } else if (w[0] == 'F') {
+        b.feed = std::stod(w.substr(1));
+      } else if (w[0] == 'X' || w[0] == 'Y' || w[0] == 'Z') {
+        b.end[AxisIndex(w[0])] = std::stod(w.substr(1));
       } else {
-        b.pl = std::stod(m.str(5));
+        ADD_FAILURE() << "unread word '" << w << "' in: " << line;
       }
-      const std::size_t at = rest.find(m.str(0));
-      if (at != std::string::npos) rest.erase(at, m.str(0).size());
     }
-    EXPECT_EQ(rest.find_first_not_of(' '), std::string::npos) << "unread text in: " << line;
     EXPECT_TRUE(b.end.allFinite()) << "an axis without an end point: " << line;
     out.push_back(b);
   }

@@ -217,8 +217,10 @@ TEST(SpanMethod, AFreeEndMayTurnIntoItsCornerAsSharplyAsTheInput) {
     FitPipelineOptions o;
     o.tolerance_mm = 0.01;
     o.span.corner_zone_segments = zone;
-    // The zone alone: no second ratio below the run's sharpest vertex.
+    // The zone alone: no second ratio below the run's sharpest vertex, and
+    // no deeper halving of the too-sharp pieces next to the corner.
     o.span.max_curvature_ratio_below_run_max = o.span.max_curvature_ratio;
+    o.span.max_splits_inside_band = o.span.max_splits;
     const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
     return FitRun(run, o, *fitter);
   };
@@ -362,6 +364,60 @@ TEST(SpanMethod, NoFittedPieceRunsBackwardsInsideTheBand) {
   }
   EXPECT_GE(loose_backwards, 1);
   EXPECT_GE(rejected, 1u);
+}
+
+// The insole finishing pass (real CAM data), its fourth G1 run (279 points)
+// at 2 eps: some of its halves lie inside the band but turn too sharply at
+// the depth where plain misses stop. Halving those deeper fits more of the
+// run as cubics, inside the band both ways; at 0.001 mm, where the fits
+// miss the band itself, the deeper rule changes nothing.
+TEST(SpanMethod, HalvesTooSharpInsideTheBandAreHalvedDeeperAndMissesAreNot) {
+  Program program;
+  const Status read = ReadProgramFile(
+      std::string(TPFIT_DATA_DIR) + "/gcode/gsender_insole_surface_finish.gcode", &program);
+  ASSERT_TRUE(read.ok()) << read.message();
+  ASSERT_GT(program.toolpath.runs.size(), 3u);
+  const G1Run& run = program.toolpath.runs[3];
+  ASSERT_EQ(run.points_mm.size(), 279u);
+  const auto fit = [&](double tolerance, int inside_band_depth) {
+    FitPipelineOptions o;
+    o.tolerance_mm = tolerance;
+    o.spline_output = true;
+    o.span.max_splits_inside_band = inside_band_depth;
+    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+    return FitRun(run, o, *fitter);
+  };
+  const auto g1_moves = [](const RunFitResult& r) {
+    std::size_t n = 0;
+    for (const FittedPiece& p : r.pieces) {
+      if (p.curve.degree == 1) n += p.curve.control_points.size() - 1;
+    }
+    return n;
+  };
+  const double tolerance = 0.0672512;  // 2 eps of the file
+  const RunFitResult plain = fit(tolerance, 3);  // no deeper than span.max_splits
+  const RunFitResult deeper = fit(tolerance, 5);
+  EXPECT_LT(g1_moves(deeper), g1_moves(plain));
+  EXPECT_GT(deeper.stats.soft_breaks, plain.stats.soft_breaks);
+  std::vector<double> nearest(run.points_mm.size(), 1e9);
+  const PolylineDistanceField field(run.points_mm);
+  for (const FittedPiece& p : deeper.pieces) {
+    const std::vector<double> d = DistancesToCurve(p.curve, run.points_mm);
+    for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
+    for (int i = 0; i <= 4000; ++i) {
+      const double u = p.curve.StartParameter() +
+                       (p.curve.EndParameter() - p.curve.StartParameter()) * i / 4e3;
+      ASSERT_LE(field.Distance(p.curve.Evaluate(u)), tolerance) << "u " << u;
+    }
+  }
+  for (std::size_t i = 0; i < nearest.size(); ++i) EXPECT_LE(nearest[i], tolerance) << i;
+  // Far below the file's CAM tolerance the fits miss the band: the same
+  // halvings and the same pieces either way.
+  const RunFitResult tight_plain = fit(0.001, 3);
+  const RunFitResult tight_deeper = fit(0.001, 5);
+  EXPECT_EQ(tight_deeper.stats.soft_breaks, tight_plain.stats.soft_breaks);
+  EXPECT_EQ(tight_deeper.pieces.size(), tight_plain.pieces.size());
+  EXPECT_EQ(g1_moves(tight_deeper), g1_moves(tight_plain));
 }
 
 }  // namespace
