@@ -42,7 +42,8 @@ struct WindowedFitOptions {
   // blocks than the run has G1 moves passes through unchanged: a controller
   // gains nothing from more blocks for the same stretch (below the file's
   // own CAM tolerance most pieces stay G1 and the splines cost one block per
-  // control point). The fit's totals still count that run's pieces.
+  // control point, or per knot span in sinumerik_poly). The fit's totals
+  // still count that run's pieces.
   bool keep_input_when_output_longer = true;
   bool IsValid(std::string* why) const;
 };
