@@ -311,6 +311,25 @@ G1Run StellabeeRunThrough(const Eigen::Vector3d& mark) {
   return run;
 }
 
+// Both band directions of a run's fitted pieces, by independent code: every
+// point within `tolerance` of some piece (exact feet), and `samples` + 1
+// points of each piece within `tolerance` of the run's polyline.
+void ExpectPiecesInsideBothWays(const G1Run& run, const RunFitResult& fit, double tolerance,
+                                int samples) {
+  std::vector<double> nearest(run.points_mm.size(), 1e9);
+  const PolylineDistanceField field(run.points_mm);
+  for (const FittedPiece& p : fit.pieces) {
+    const std::vector<double> d = DistancesToCurve(p.curve, run.points_mm);
+    for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
+    for (int i = 0; i <= samples; ++i) {
+      const double u = p.curve.StartParameter() +
+                       (p.curve.EndParameter() - p.curve.StartParameter()) * i / samples;
+      ASSERT_LE(field.Distance(p.curve.Evaluate(u)), tolerance) << "u " << u;
+    }
+  }
+  for (std::size_t i = 0; i < nearest.size(); ++i) EXPECT_LE(nearest[i], tolerance) << i;
+}
+
 // Stellabee's raster over a quantised height field (real CAM data) near
 // 2 eps: in the whole file at 0.1019 mm a span fit went forward, back by
 // 0.38 mm and forward again inside the band where the input runs straight
@@ -349,18 +368,7 @@ TEST(SpanMethod, NoFittedPieceRunsBackwardsInsideTheBand) {
     const RunFitResult checked = fit(true);
     rejected += checked.stats.span_rejected_backtracking;
     EXPECT_EQ(backwards(checked), 0) << tolerance;
-    std::vector<double> nearest(run.points_mm.size(), 1e9);
-    const PolylineDistanceField field(run.points_mm);
-    for (const FittedPiece& p : checked.pieces) {
-      const std::vector<double> d = DistancesToCurve(p.curve, run.points_mm);
-      for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
-      for (int i = 0; i <= 20000; ++i) {
-        const double u = p.curve.StartParameter() +
-                         (p.curve.EndParameter() - p.curve.StartParameter()) * i / 2e4;
-        ASSERT_LE(field.Distance(p.curve.Evaluate(u)), tolerance) << "u " << u;
-      }
-    }
-    for (std::size_t i = 0; i < nearest.size(); ++i) EXPECT_LE(nearest[i], tolerance) << i;
+    ExpectPiecesInsideBothWays(run, checked, tolerance, 20000);
   }
   EXPECT_GE(loose_backwards, 1);
   EXPECT_GE(rejected, 1u);
@@ -399,18 +407,7 @@ TEST(SpanMethod, HalvesTooSharpInsideTheBandAreHalvedDeeperAndMissesAreNot) {
   const RunFitResult deeper = fit(tolerance, 5);
   EXPECT_LT(g1_moves(deeper), g1_moves(plain));
   EXPECT_GT(deeper.stats.soft_breaks, plain.stats.soft_breaks);
-  std::vector<double> nearest(run.points_mm.size(), 1e9);
-  const PolylineDistanceField field(run.points_mm);
-  for (const FittedPiece& p : deeper.pieces) {
-    const std::vector<double> d = DistancesToCurve(p.curve, run.points_mm);
-    for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
-    for (int i = 0; i <= 4000; ++i) {
-      const double u = p.curve.StartParameter() +
-                       (p.curve.EndParameter() - p.curve.StartParameter()) * i / 4e3;
-      ASSERT_LE(field.Distance(p.curve.Evaluate(u)), tolerance) << "u " << u;
-    }
-  }
-  for (std::size_t i = 0; i < nearest.size(); ++i) EXPECT_LE(nearest[i], tolerance) << i;
+  ExpectPiecesInsideBothWays(run, deeper, tolerance, 4000);
   // Far below the file's CAM tolerance the fits miss the band: the same
   // halvings and the same pieces either way.
   const RunFitResult tight_plain = fit(0.001, 3);
