@@ -43,13 +43,15 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
   // The motion blocks of the whole program as a spline dialect (sinumerik:
   // one a control point after the first) prints it: a cubic piece its
   // control points - 1, a G1 piece or a run passed through one a move;
-  // against the program's G1 moves.
-  std::size_t spline_blocks = 0, input_moves = 0;
+  // against the program's G1 moves. sinumerik_poly prints a cubic piece one
+  // block a knot span instead (control points - 3 with simple knots).
+  std::size_t spline_blocks = 0, poly_blocks = 0, input_moves = 0;
   for (std::size_t r = 0; r < toolpath.runs.size(); ++r) {
     input_moves += toolpath.runs[r].num_moves();
     replaced[r] = ShouldReplaceRun(fit.runs[r], toolpath.runs[r], kMinRunMoves);
     if (!replaced[r]) {
       spline_blocks += toolpath.runs[r].num_moves();
+      poly_blocks += toolpath.runs[r].num_moves();
       continue;
     }
     RunOutput out;
@@ -59,7 +61,9 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
     MergeToleranceCheck(out.check, &total);
     output_lines += out.lines.size();
     for (const FittedPiece& p : fit.runs[r].pieces) {
-      spline_blocks += static_cast<std::size_t>(p.curve.NumControlPoints() - 1);
+      const std::size_t moves = static_cast<std::size_t>(p.curve.NumControlPoints() - 1);
+      spline_blocks += moves;
+      poly_blocks += p.curve.degree >= 2 ? p.curve.Breakpoints().size() - 1 : moves;
     }
   }
   const auto t1 = std::chrono::steady_clock::now();
@@ -80,6 +84,7 @@ Status RunFitStage(const StageContext& context, PointMetrics* metrics) {
       {"output_lines", static_cast<double>(output_lines)},
       {"input_moves", static_cast<double>(input_moves)},
       {"spline_dialect_blocks", static_cast<double>(spline_blocks)},
+      {"poly_dialect_blocks", static_cast<double>(poly_blocks)},
       {"max_deviation_mm", total.max_deviation_mm},
       {"mean_deviation_mm", total.mean_deviation_mm},
       {"violations", static_cast<double>(total.violations)},

@@ -288,11 +288,13 @@ def plot_tradeoff(out_dir, rows, axes):
     save(fig, out_dir, "tradeoff")
 
 
-def plot_pareto(out_dir, rows, axes):
-    """Output size against smoothness per data set: spline-dialect blocks vs
-    integral |dk/ds|, the front over the points whose two-sided band holds;
-    the input's moves and integral |dk/ds| as dashed lines."""
-    rows = [r for r in rows if r.get("spline_dialect_blocks") not in (None, "", "nan")]
+def plot_pareto(out_dir, rows, axes, blocks="spline_dialect_blocks", figure="pareto",
+                dialect="sinumerik BSPLINE"):
+    """Output size against smoothness per data set: `blocks` (the program's
+    motion blocks in one spline dialect) vs integral |dk/ds|, the front over
+    the points whose two-sided band holds; the input's moves and integral
+    |dk/ds| as dashed lines."""
+    rows = [r for r in rows if r.get(blocks) not in (None, "", "nan")]
     if not rows:
         return
     datasets = sorted({r["dataset"] for r in rows})
@@ -308,14 +310,14 @@ def plot_pareto(out_dir, rows, axes):
             inside = [r for r in group if r in ok]
             leaks = [r for r in group if r not in ok]
             tag = f"tol {t:g} mm" if t is not None else "sweep point"
-            ax.scatter([float(r["spline_dialect_blocks"]) for r in inside],
+            ax.scatter([float(r[blocks]) for r in inside],
                        [float(r["integral_abs_dkds"]) for r in inside], s=20, color=colors[t],
                        label=tag)
             if leaks:
-                ax.scatter([float(r["spline_dialect_blocks"]) for r in leaks],
+                ax.scatter([float(r[blocks]) for r in leaks],
                            [float(r["integral_abs_dkds"]) for r in leaks], s=30, marker="x",
                            color=colors[t], label=f"{tag}: band violated ({len(leaks)})")
-        pts = [(float(r["spline_dialect_blocks"]), float(r["integral_abs_dkds"])) for r in ok]
+        pts = [(float(r[blocks]), float(r["integral_abs_dkds"])) for r in ok]
         front = sorted(pareto(pts), key=lambda i: pts[i][0])
         ax.plot([pts[i][0] for i in front], [pts[i][1] for i in front], "-", c="tab:red", lw=1,
                 label=f"Pareto front ({len(front)})")
@@ -325,11 +327,11 @@ def plot_pareto(out_dir, rows, axes):
         ax.axvline(float(sel[0]["input_moves"]), ls="--", c="0.5", lw=0.8, label="input G1 moves")
         ax.axhline(float(sel[0]["integral_abs_dkds_in"]), ls=":", c="0.5", lw=0.8,
                    label="input integral |dk/ds|")
-        ax.set_xlabel("output blocks (spline dialect)")
+        ax.set_xlabel(f"output blocks ({dialect})")
         ax.set_ylabel("integral |dk/ds| ds (1/mm)")
         ax.set_title(name, fontsize=8)
         ax.legend(fontsize=5)
-    save(fig, out_dir, "pareto")
+    save(fig, out_dir, figure)
 
 
 def main():
@@ -355,6 +357,10 @@ def main():
             plot_curvature(out_dir, rows, axes, three_d=True)
         elif figure == "pareto":
             plot_pareto(out_dir, rows, axes)
+            # The same points as sinumerik_poly prints them (one block a knot
+            # span), in tables that have the column.
+            plot_pareto(out_dir, rows, axes, "poly_dialect_blocks", "pareto_poly",
+                        "sinumerik POLY")
         elif figure == "tradeoff":
             plot_tradeoff(out_dir, rows, axes)
         else:

@@ -149,6 +149,12 @@ sweep:
     EXPECT_EQ(t.Number(i, "input_points"), kArcPoints);
     EXPECT_LE(t.Number(i, "max_deviation_mm"), std::stod(t.rows[i].at("tolerance_mm")));
     EXPECT_GT(t.Number(i, "cycle_time_out_s"), 0.0);
+    // One run of 59 moves, fitted: a cubic costs sinumerik_poly two blocks
+    // fewer than BSPLINE (its knot spans against its control points - 1).
+    EXPECT_EQ(t.Number(i, "input_moves"), kArcPoints - 1);
+    EXPECT_EQ(t.Number(i, "fitted_runs"), 1.0);
+    EXPECT_LE(t.Number(i, "poly_dialect_blocks"), t.Number(i, "spline_dialect_blocks") - 2);
+    EXPECT_GE(t.Number(i, "poly_dialect_blocks"), 1.0);
   }
   for (std::size_t weight = 0; weight < 2; ++weight) {
     const std::size_t loose = 2 * weight, tight = loose + 1;
