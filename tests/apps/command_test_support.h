@@ -8,6 +8,7 @@
 #include <string>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace tpfit::test {
 
@@ -17,6 +18,16 @@ inline std::string ReadAll(const std::filesystem::path& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A path in the temporary directory, unique to this process, with nothing at
+// it: `name`_<pid>, removed if a previous run left it. Not created, so that a
+// test can see the command create it.
+inline std::filesystem::path EmptiedTempPath(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir;
 }
 
 // Runs `tpfit ARGS` with stdout and stderr in `log`; returns the exit status

@@ -9,23 +9,14 @@
 #include <sstream>
 #include <string>
 
-#include <unistd.h>
-
 #include "tests/apps/command_test_support.h"
 
 namespace {
 
 using tpfit::test::ReadAll;
 
-std::filesystem::path FreshDirectory(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    (name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
 TEST(EvalCommand, WritesSummaryPointsAndFigures) {
-  const std::filesystem::path dir = FreshDirectory("tpfit_eval_test");
+  const std::filesystem::path dir = tpfit::test::EmptiedTempPath("tpfit_eval_test");
   const std::string input = std::string(TPFIT_DATA_DIR) + "/gcode/ledfloor_fusion360_small_contour.nc";
   const std::string command = std::string(TPFIT_BINARY) + " eval " + input + " --tolerance 0.01 --out " +
                               dir.string() + " > " + (dir.string() + ".log") + " 2>&1";
@@ -57,7 +48,7 @@ TEST(EvalCommand, WritesSummaryPointsAndFigures) {
 }
 
 TEST(EvalCommand, MissingFileFailsWithMessage) {
-  const std::filesystem::path dir = FreshDirectory("tpfit_eval_missing");
+  const std::filesystem::path dir = tpfit::test::EmptiedTempPath("tpfit_eval_missing");
   const std::string command = std::string(TPFIT_BINARY) + " eval /nonexistent/file.nc --out " +
                               dir.string() + " > " + (dir.string() + ".log") + " 2>&1";
   EXPECT_NE(std::system(command.c_str()), 0);

@@ -3,7 +3,6 @@
 // fine-G1 output back, its points within the tolerance of our splines.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -27,10 +26,9 @@ const auto& RunTpfit = tpfit::test::RunTpfitCommand;
 
 constexpr double kTolerance = 0.01;  // mm
 
+// An empty directory of this process's own (EmptiedTempPath, created).
 std::filesystem::path FreshDirectory(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
+  const std::filesystem::path dir = tpfit::test::EmptiedTempPath(name);
   std::filesystem::create_directories(dir);
   return dir;
 }

@@ -10,20 +10,12 @@
 #include <string>
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include "tests/apps/command_test_support.h"
 
 namespace {
 
 using tpfit::test::ReadAll;
-
-std::filesystem::path FreshDirectory(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
-}
 
 // Runs `tpfit inspect ARGS`, returning the exit code; stdout+stderr in *log.
 int RunInspect(const std::string& args, const std::filesystem::path& log_path, std::string* log) {
@@ -35,7 +27,7 @@ int RunInspect(const std::string& args, const std::filesystem::path& log_path, s
 }
 
 TEST(InspectCommand, ReportsCorpusFileAndWritesNormalisedCopy) {
-  const std::filesystem::path dir = FreshDirectory("tpfit_inspect_test");
+  const std::filesystem::path dir = tpfit::test::EmptiedTempPath("tpfit_inspect_test");
   const std::string input =
       std::string(TPFIT_DATA_DIR) + "/gcode/linuxcnc_blur_torus_finish_inch.ngc";
   std::string log;
@@ -55,7 +47,7 @@ TEST(InspectCommand, ReportsCorpusFileAndWritesNormalisedCopy) {
 }
 
 TEST(InspectCommand, BadFileGivesStatusMessageAndWritesNothing) {
-  const std::filesystem::path dir = FreshDirectory("tpfit_inspect_bad");
+  const std::filesystem::path dir = tpfit::test::EmptiedTempPath("tpfit_inspect_bad");
   const std::string input = std::string(TPFIT_TEST_DATA_DIR) + "/io/bad_number.ngc";
   std::string log;
   EXPECT_EQ(RunInspect(input + " --out " + dir.string(), dir.string() + ".log", &log), 2);
@@ -66,7 +58,7 @@ TEST(InspectCommand, BadFileGivesStatusMessageAndWritesNothing) {
 }
 
 TEST(InspectCommand, MissingFileIsAnIoError) {
-  const std::filesystem::path dir = FreshDirectory("tpfit_inspect_missing");
+  const std::filesystem::path dir = tpfit::test::EmptiedTempPath("tpfit_inspect_missing");
   std::string log;
   EXPECT_EQ(RunInspect("/nonexistent/x.ngc --out " + dir.string(), dir.string() + ".log", &log),
             3);
