@@ -72,9 +72,10 @@ struct SpanMethodOptions {
   // the cut and such halves are cheap to fit, whereas a span that misses
   // the band keeps missing level after level (at 0.001 mm, depth 5 for
   // every span cost mb31's first 25,000 lines 24 % more fit time, this rule
-  // 2 %). Measured at 2 eps, sinumerik_poly: insole 2.80 -> 3.00 moves per
-  // block; lhchips, flower, cameo, stellabee and tiger within 0.1 % (count;
-  // at most max_splits: no deeper than max_splits).
+  // 2 %; the whole of mb31 878 -> 934 s, +6 %, for 2.5 % fewer POLY blocks
+  // on those lines). Measured at 2 eps, sinumerik_poly: insole 2.80 -> 3.00
+  // moves per block; lhchips, flower, cameo, stellabee and tiger within
+  // 0.1 % (count; a value at most max_splits halves no deeper than it).
   int max_splits_inside_band = 5;
   // Halves are made only while each keeps at least this many points (count).
   int min_split_points = 4;
