@@ -31,10 +31,15 @@ void AddControlPointFitRows(const std::string& prefix, Outer outer,
   t->push_back(Double(SUB_FIELD(torsion_weight), Closed(0, kBig),
                       "torsion-proxy energy weight, integral |C'''|^2 (dimensionless)"));
   t->push_back(Choice(SUB_FIELD(foot_point_mode),
-                      {FootPointMode::kAlternating, FootPointMode::kFreeParameters},
-                      FootPointModeName, "foot-point parameters: alternate or optimise u"));
+                      {FootPointMode::kAlternating, FootPointMode::kFreeParameters,
+                       FootPointMode::kTangentDistance},
+                      FootPointModeName,
+                      "foot-point parameters: alternate, optimise u, or alternate on tangent "
+                      "distance"));
   t->push_back(
       Int(SUB_FIELD(foot_point_rounds), Closed(0, 1000), "re-projection + refit rounds (count)"));
+  t->push_back(Double(SUB_FIELD(tangential_weight), Closed(0, 1),
+                      "tangent foot points: weight of the residual along the curve"));
   t->push_back(Double(SUB_FIELD(min_round_improvement), OpenHigh(0, 1),
                       "end the rounds when one lowers the largest residual by less (fraction)"));
   t->push_back(Int(SUB_FIELD(projection.max_iterations), Closed(0, 1000),

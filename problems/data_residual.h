@@ -13,6 +13,15 @@
 //  * FixedParameterDataResidual: u_i is fixed, so the residual is linear in
 //    the control points. The four basis values are precomputed and the
 //    Jacobian (sqrt(w_i) N_j I_3 per block) is written analytically.
+//    With a unit tangent t_i (the previous curve's at its foot point) and a
+//    tangential weight a in [0, 1], the residual is instead
+//      r_i = sqrt(w_i) * (I - (1 - a) t_i t_i^T) (C(u_i) - x_i),
+//    still linear: a = 0 is the tangent-distance fit (the distance to the
+//    curve's tangent line at the foot point, a Gauss-Newton step of the
+//    true point-to-curve distance), a = 1 the point-distance one above. The
+//    point-distance fit also pays for the foot point sliding along the
+//    curve, which re-projection then undoes a little a round: it converges
+//    slowly, and a knot vector looks worse than it is.
 //  * FreeParameterDataResidual: u_i is a fifth, scalar parameter block (the
 //    caller bounds it inside [U_s, U_{s+1}] so the span stays valid). The
 //    curve point comes from geometry/bspline_kernel.h EvaluateSpanDerivatives,
@@ -41,36 +50,59 @@ class FixedParameterDataResidual final : public ceres::SizedCostFunction<3, 3, 3
       : point_mm_(point_mm), sqrt_weight_(std::sqrt(weight)) {
     for (int j = 0; j < kCubicOrder; ++j) scaled_basis_[j] = sqrt_weight_ * basis[j];
   }
+  // The tangent-distance form: `unit_tangent` of norm 1, `tangential_weight`
+  // in [0, 1].
+  FixedParameterDataResidual(const std::array<double, kCubicOrder>& basis,
+                             const Eigen::Vector3d& point_mm, double weight,
+                             const Eigen::Vector3d& unit_tangent, double tangential_weight)
+      : FixedParameterDataResidual(basis, point_mm, weight) {
+    projector_ = Eigen::Matrix3d::Identity() -
+                 (1.0 - tangential_weight) * unit_tangent * unit_tangent.transpose();
+  }
 
   // Looks the span and basis values up for u in `knots` (cubic, clamped).
   static ceres::CostFunction* Create(const std::vector<double>& knots, double u,
                                      const Eigen::Vector3d& point_mm, double weight) {
-    const int span = FindSpan(knots, kCubicDegree, u);
-    std::array<double, kCubicOrder> basis;
-    BasisFunctionDerivatives(knots, kCubicDegree, span, u, 0, basis.data());
-    return new FixedParameterDataResidual(basis, point_mm, weight);
+    return new FixedParameterDataResidual(Basis(knots, u), point_mm, weight);
+  }
+  static ceres::CostFunction* CreateTangentDistance(const std::vector<double>& knots, double u,
+                                                    const Eigen::Vector3d& point_mm,
+                                                    double weight,
+                                                    const Eigen::Vector3d& unit_tangent,
+                                                    double tangential_weight) {
+    return new FixedParameterDataResidual(Basis(knots, u), point_mm, weight, unit_tangent,
+                                          tangential_weight);
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    Eigen::Map<Eigen::Vector3d> r(residuals);
-    r = -sqrt_weight_ * point_mm_;
+    Eigen::Vector3d d = -sqrt_weight_ * point_mm_;
     for (int j = 0; j < kCubicOrder; ++j) {
-      r += scaled_basis_[j] * Eigen::Map<const Eigen::Vector3d>(parameters[j]);
+      d += scaled_basis_[j] * Eigen::Map<const Eigen::Vector3d>(parameters[j]);
     }
+    Eigen::Map<Eigen::Vector3d> r(residuals);
+    r = projector_ * d;
     if (jacobians == nullptr) return true;
     for (int j = 0; j < kCubicOrder; ++j) {
       if (jacobians[j] == nullptr) continue;
       Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> jac(jacobians[j]);
-      jac = scaled_basis_[j] * Eigen::Matrix3d::Identity();
+      jac = scaled_basis_[j] * projector_;
     }
     return true;
   }
 
  private:
+  static std::array<double, kCubicOrder> Basis(const std::vector<double>& knots, double u) {
+    const int span = FindSpan(knots, kCubicDegree, u);
+    std::array<double, kCubicOrder> basis;
+    BasisFunctionDerivatives(knots, kCubicDegree, span, u, 0, basis.data());
+    return basis;
+  }
+
   const Eigen::Vector3d point_mm_;
   const double sqrt_weight_;
   std::array<double, kCubicOrder> scaled_basis_;  // sqrt(w) N_j(u_i)
+  Eigen::Matrix3d projector_ = Eigen::Matrix3d::Identity();
 };
 
 class FreeParameterDataResidual {

@@ -27,6 +27,9 @@ struct FitState {
   std::vector<double> knots;
   std::vector<double> control_points;  // 3 per control point, mm
   std::vector<double> parameters;      // u_i
+  // Unit tangents of the previous curve at u_i (kTangentDistance, after the
+  // first solve; empty before it, a zero vector where the curve stalls).
+  std::vector<Eigen::Vector3d> tangents;
   int num_control_points = 0;
   int iterations = 0;
   ceres::Solver::Summary summary;
@@ -93,6 +96,11 @@ void Solve(FitState* state, bool free_parameters) {
                                nullptr, b[0], b[1], b[2], b[3], ui);
       problem.SetParameterLowerBound(ui, 0, state->knots[s]);
       problem.SetParameterUpperBound(ui, 0, state->knots[s + 1]);
+    } else if (state->tangents.size() == in.points.size()) {
+      problem.AddResidualBlock(FixedParameterDataResidual::CreateTangentDistance(
+                                   state->knots, u, in.points[i], wi, state->tangents[i],
+                                   o.tangential_weight),
+                               nullptr, b[0], b[1], b[2], b[3]);
     } else {
       problem.AddResidualBlock(
           FixedParameterDataResidual::Create(state->knots, u, in.points[i], wi), nullptr, b[0],
@@ -221,19 +229,52 @@ ControlPointFitOutput FitControlPoints(const ControlPointFitOptions& options,
   InitialiseControlPoints(&state);
 
   const bool free_mode = options.foot_point_mode == FootPointMode::kFreeParameters;
+  const bool tangent_mode = options.foot_point_mode == FootPointMode::kTangentDistance;
   Solve(&state, /*free_parameters=*/false);
   if (options.foot_point_rounds > 0) {
     double previous_max = std::numeric_limits<double>::infinity();
+    // kTangentDistance keeps its best round: a tangent-distance step from a
+    // curve still far from the points can overshoot.
+    // Judged by the sum of squares, which the solves lower; the largest
+    // residual need not fall every round.
+    std::vector<double> best_control_points, best_parameters, best_residuals;
+    double best_sum = std::numeric_limits<double>::infinity();
     for (int round = 0;; ++round) {
-      ReprojectParameters(CurrentCurve(state), input.points, options.projection,
-                          &state.parameters, &out.residuals_mm);
+      const BSplineCurve current = CurrentCurve(state);
+      ReprojectParameters(current, input.points, options.projection, &state.parameters,
+                          &out.residuals_mm);
       const double max_residual = MaxOf(out.residuals_mm);
+      if (tangent_mode) {
+        double sum = 0.0;
+        for (double r : out.residuals_mm) sum += r * r;
+        if (sum < best_sum) {
+          best_sum = sum;
+          best_control_points = state.control_points;
+          best_parameters = state.parameters;
+          best_residuals = out.residuals_mm;
+        } else {
+          state.control_points = best_control_points;
+          state.parameters = best_parameters;
+          out.residuals_mm = best_residuals;
+          break;
+        }
+      }
       const bool on_target =
           options.target_residual_mm > 0.0 && max_residual <= options.target_residual_mm;
       const bool stalled = options.min_round_improvement > 0.0 &&
                            max_residual > (1.0 - options.min_round_improvement) * previous_max;
       if (round == options.foot_point_rounds || on_target || stalled) break;
       previous_max = max_residual;
+      if (tangent_mode) {
+        state.tangents.resize(input.points.size());
+        Eigen::Vector3d d[2];
+        for (std::size_t i = 0; i < input.points.size(); ++i) {
+          current.EvaluateDerivatives(state.parameters[i], 1, d);
+          const double speed = d[1].norm();
+          state.tangents[i] = speed > 0.0 ? Eigen::Vector3d(d[1] / speed)
+                                          : Eigen::Vector3d::Zero();
+        }
+      }
       Solve(&state, free_mode);
     }
   }

@@ -31,6 +31,13 @@ enum class FootPointMode {
   // block, bounded inside its span, solved jointly with the control points:
   // minimises the true point-to-curve distance.
   kFreeParameters,
+  // As kAlternating, but each refit after the first measures a point's
+  // deviation mostly across the curve: the residual's component along the
+  // previous curve's tangent at the foot point counts only
+  // tangential_weight (problems/data_residual.h). Still one linear solve a
+  // round, and it reaches the foot-point optimum in a few rounds where the
+  // point-distance refit creeps; the best round is kept.
+  kTangentDistance,
 };
 
 enum class LinearSolverChoice {
@@ -63,6 +70,10 @@ struct ControlPointFitOptions {
   // kFreeParameters: rounds of (re-project, free-u solve) after the first
   // fixed-u fit; at least 1 is needed for free parameters to take effect.
   int foot_point_rounds = 3;
+  // kTangentDistance: weight of the along-tangent residual component, in
+  // [0, 1] (0: pure tangent distance, which can overshoot where the curve
+  // is still far from the points; 1: kAlternating).
+  double tangential_weight = 0.1;
   // Early ends of the rounds (both off at 0). The rounds stop once every
   // re-projected residual is at most target_residual_mm (a tolerance-driven
   // caller is done then), or when a round lowers the largest residual by

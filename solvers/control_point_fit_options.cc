@@ -14,6 +14,9 @@ bool ControlPointFitOptions::IsValid(std::string* why) const {
   if (!weight_ok(bend_weight)) return fail("bend_weight must be finite and >= 0");
   if (!weight_ok(torsion_weight)) return fail("torsion_weight must be finite and >= 0");
   if (foot_point_rounds < 0) return fail("foot_point_rounds < 0");
+  if (!(tangential_weight >= 0.0 && tangential_weight <= 1.0)) {
+    return fail("tangential_weight must be in [0, 1]");
+  }
   if (!(target_residual_mm >= 0.0) || !std::isfinite(target_residual_mm)) {
     return fail("target_residual_mm must be finite and >= 0");
   }

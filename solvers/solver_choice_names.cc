@@ -30,6 +30,8 @@ const char* FootPointModeName(FootPointMode mode) {
       return "alternating";
     case FootPointMode::kFreeParameters:
       return "free";
+    case FootPointMode::kTangentDistance:
+      return "tangent";
   }
   return "unknown";
 }

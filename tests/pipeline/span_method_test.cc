@@ -261,6 +261,9 @@ TEST(SpanMethod, ASharperFitIsAcceptedWhileBelowTheRunsSharpestVertex) {
     FitPipelineOptions o;
     o.tolerance_mm = 0.067;
     o.span.max_curvature_ratio_below_run_max = below_run_max;
+    // The case was found with point-distance refits, which provoke it; the
+    // default tangent-distance ones fit it without needing the rule.
+    o.span.c2_fit.fit.foot_point_mode = FootPointMode::kAlternating;
     const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
     return FitRun(run, o, *fitter);
   };
@@ -354,6 +357,9 @@ TEST(SpanMethod, NoFittedPieceRunsBackwardsInsideTheBand) {
       // lifted here, so that the backtracking check alone stands guard.
       o.span.max_curvature_ratio = 1e6;
       o.span.max_curvature_ratio_below_run_max = 1e6;
+      // The case was found with point-distance refits, which provoke it; the
+      // default tangent-distance ones fit it without needing the rule.
+      o.span.c2_fit.fit.foot_point_mode = FootPointMode::kAlternating;
       const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
       return FitRun(run, o, *fitter);
     };
@@ -392,6 +398,9 @@ TEST(SpanMethod, HalvesTooSharpInsideTheBandAreHalvedDeeperAndMissesAreNot) {
     o.tolerance_mm = tolerance;
     o.spline_output = true;
     o.span.max_splits_inside_band = inside_band_depth;
+    // The case was found with point-distance refits, which provoke it; the
+    // default tangent-distance ones fit it without needing the rule.
+    o.span.c2_fit.fit.foot_point_mode = FootPointMode::kAlternating;
     const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
     return FitRun(run, o, *fitter);
   };
@@ -417,5 +426,37 @@ TEST(SpanMethod, HalvesTooSharpInsideTheBandAreHalvedDeeperAndMissesAreNot) {
   EXPECT_EQ(g1_moves(tight_deeper), g1_moves(tight_plain));
 }
 
+// The butterfly (2,574 CAM chords at 0.01 mm, spline output): the
+// tangent-distance refits judge each knot vector nearer its foot-point
+// optimum, so the knot search keeps fewer control points than with
+// point-distance refits, inside the band both ways (independent code).
+// Measured: 382 against 502 control points.
+TEST(SpanMethod, TangentDistanceRefitsKeepFewerControlPointsOnTheButterfly) {
+  G1Run run;
+  run.points_mm = ButterflyPoints();
+  run.feed_mm_per_min.assign(run.points_mm.size() - 1, 1000.0);
+  const auto fit = [&](FootPointMode mode) {
+    FitPipelineOptions o;
+    o.tolerance_mm = 0.01;
+    o.spline_output = true;
+    o.span.c2_fit.fit.foot_point_mode = mode;
+    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+    return FitRun(run, o, *fitter);
+  };
+  const auto control_points = [](const RunFitResult& r) {
+    std::size_t n = 0;
+    for (const FittedPiece& p : r.pieces) {
+      if (p.curve.degree == 3) n += p.curve.control_points.size();
+    }
+    return n;
+  };
+  const RunFitResult tangent = fit(FootPointMode::kTangentDistance);
+  const RunFitResult point = fit(FootPointMode::kAlternating);
+  EXPECT_LT(control_points(tangent) * 10, control_points(point) * 9)
+      << control_points(tangent) << " vs " << control_points(point);
+  ExpectPiecesInsideBothWays(run, tangent, 0.01, 20000);
+}
+
 }  // namespace
+
 }  // namespace tpfit

@@ -35,6 +35,25 @@ TEST(FixedParameterDataResidual, MatchesHandComputedBezierMidpoint) {
   EXPECT_NEAR(r[2], 0.0, kExactTolerance);
 }
 
+TEST(FixedParameterDataResidual, TangentDistanceScalesOnlyTheComponentAlongTheTangent) {
+  // Same curve point C(1/2) = (1.5, 0, 0) as above; point (2.5, 2, 0), weight
+  // 4: C - x = (-1, -2, 0). Along t = x the residual keeps a = 0.25 of its
+  // -1, across it all of its -2: r = 2 * (-0.25, -2, 0).
+  std::unique_ptr<ceres::CostFunction> cost(FixedParameterDataResidual::CreateTangentDistance(
+      kBezierKnots, 0.5, Eigen::Vector3d(2.5, 2.0, 0.0), 4.0, Eigen::Vector3d::UnitX(), 0.25));
+  const double p[4][3] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}};
+  const auto r = EvaluateResiduals(*cost, {p[0], p[1], p[2], p[3]}, true);
+  EXPECT_NEAR(r[0], -0.5, kExactTolerance);
+  EXPECT_NEAR(r[1], -4.0, kExactTolerance);
+  EXPECT_NEAR(r[2], 0.0, kExactTolerance);
+  // Weight 1 along the tangent is the point-distance residual.
+  std::unique_ptr<ceres::CostFunction> full(FixedParameterDataResidual::CreateTangentDistance(
+      kBezierKnots, 0.5, Eigen::Vector3d(2.5, 2.0, 0.0), 4.0, Eigen::Vector3d::UnitX(), 1.0));
+  const auto f = EvaluateResiduals(*full, {p[0], p[1], p[2], p[3]}, true);
+  EXPECT_NEAR(f[0], -2.0, kExactTolerance);
+  EXPECT_NEAR(f[1], -4.0, kExactTolerance);
+}
+
 TEST(FreeParameterDataResidual, MatchesHandComputedBezierMidpoint) {
   std::unique_ptr<ceres::CostFunction> cost(
       FreeParameterDataResidual::Create(kBezierKnots, 3, Eigen::Vector3d(1.5, 2.0, 0.0), 4.0));
@@ -95,6 +114,9 @@ TEST(DataResidual, JacobiansMatchFiniteDifferencesInsideAndAtKnotRangeEnds) {
     std::unique_ptr<ceres::CostFunction> fixed(
         FixedParameterDataResidual::Create(kTwoSpanKnots, u, x, 1.7));
     EXPECT_TRUE(JacobiansMatchFiniteDifferences(*fixed, blocks, kGradientPrecision)) << u;
+    std::unique_ptr<ceres::CostFunction> tangent(FixedParameterDataResidual::CreateTangentDistance(
+        kTwoSpanKnots, u, x, 1.7, Eigen::Vector3d(1, 2, 2) / 3.0, 0.1));
+    EXPECT_TRUE(JacobiansMatchFiniteDifferences(*tangent, blocks, kGradientPrecision)) << u;
     std::unique_ptr<ceres::CostFunction> free(
         FreeParameterDataResidual::Create(kTwoSpanKnots, s, x, 1.7));
     blocks.push_back(&u);

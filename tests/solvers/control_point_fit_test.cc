@@ -172,6 +172,77 @@ TEST(FitControlPoints, FreeParametersAndAlternatingGiveComparableDeviation) {
   }
 }
 
+// Sum of squared true point-to-curve distances (geometry/, not the fit's
+// own residuals).
+double SquaredDistanceSum(const BSplineCurve& c, const std::vector<Eigen::Vector3d>& points) {
+  double sum = 0.0;
+  for (double d : DistancesToCurve(c, points)) sum += d * d;
+  return sum;
+}
+
+TEST(FitControlPoints, TangentDistanceGetsNearTheTrueDistanceOptimumWherePointDistanceCreeps) {
+  // Chord-length start parameters of CAM-like points are far from the foot
+  // points (a long chord on a flat stretch, many short ones at a tip), and
+  // the point-distance refits pay for that parameter error round after
+  // round: the tangent-distance ones get close to the joint optimum.
+  std::vector<Eigen::Vector3d> points;
+  {
+    // Ellipse x = 20 cos t, y = 2 sin t, t in [0, pi], chords cut where the
+    // sagitta reaches 0.005 mm (as CAM output): long chords on the flanks,
+    // short ones at the tips.
+    const auto at = [](double t) {
+      return Eigen::Vector3d(20 * std::cos(t), 2 * std::sin(t), 0);
+    };
+    double t = 0.0;
+    points.push_back(at(t));
+    while (t < M_PI) {
+      double step = 1e-3;
+      while (t + 2 * step <= M_PI) {
+        const Eigen::Vector3d a = at(t), b = at(t + 2 * step), m = at(t + step);
+        if ((m - a).cross(b - a).norm() / (b - a).norm() > 0.005) break;
+        step *= 1.05;
+      }
+      t = std::min(M_PI, t + step);
+      points.push_back(at(t));
+    }
+  }
+  const ControlPointFitInput in = InputFor(points, UniformCubicKnots(16));
+  ControlPointFitOptions free;
+  free.foot_point_mode = FootPointMode::kFreeParameters;
+  free.foot_point_rounds = 4;
+  ControlPointFitOptions alternating;
+  alternating.foot_point_rounds = 4;
+  ControlPointFitOptions tangent = alternating;
+  tangent.foot_point_mode = FootPointMode::kTangentDistance;
+  const ControlPointFitOutput f = FitControlPoints(free, in);
+  const ControlPointFitOutput a = FitControlPoints(alternating, in);
+  const ControlPointFitOutput t = FitControlPoints(tangent, in);
+  ASSERT_TRUE(f.usable && a.usable && t.usable) << f.message << a.message << t.message;
+  const double sf = SquaredDistanceSum(f.curve, points);
+  const double sa = SquaredDistanceSum(a.curve, points);
+  const double st = SquaredDistanceSum(t.curve, points);
+  const auto max_of = [&points](const BSplineCurve& c) {
+    const auto d = DistancesToCurve(c, points);
+    return *std::max_element(d.begin(), d.end());
+  };
+  // Measured: sums 1.2e-6 (free), 0.043 (alternating), 4.6e-4 (tangent);
+  // largest distances 0.0003, 0.058 and 0.0064 mm.
+  EXPECT_LT(st, 0.05 * sa);
+  EXPECT_LT(max_of(t.curve), 0.25 * max_of(a.curve));
+  EXPECT_LE(sf, st);  // the joint solve stays the better one, at many times the cost
+  // Its reported residuals are the true distances' upper bounds, as ever.
+  const auto d = DistancesToCurve(t.curve, points);
+  for (std::size_t i = 0; i < points.size(); ++i) EXPECT_LE(d[i], t.residuals_mm[i] + 1e-12);
+}
+
+TEST(FitControlPoints, TangentialWeightOutsideZeroToOneIsRejected) {
+  ControlPointFitOptions options;
+  options.tangential_weight = 1.5;
+  std::string why;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("tangential_weight"), std::string::npos) << why;
+}
+
 TEST(FitControlPoints, LinearSolversAgreeOnTheSameProblem) {
   const auto noisy = AddGaussianNoise(CircleArc(6.0, 2.0, 30).points, 0.002, 3);
   const ControlPointFitInput in = InputFor(noisy, UniformCubicKnots(8));
