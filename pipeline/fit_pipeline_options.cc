@@ -47,16 +47,6 @@ CeresCurveFitterOptions DefaultSpanC2FitOptions() {
   // hold the band are rejected. Measured at 2 eps (sinumerik): moves per
   // block flower 2.49 -> 2.60, cameo 2.22 -> 2.26, lhchips 2.89 -> 2.93.
   o.given_knots_foot_point_rounds = 8;
-  // CAM chords are long on flat stretches and short where the path turns,
-  // so chord-length parameters are far from the foot points, and a
-  // point-distance refit keeps paying for that: knot vectors that would
-  // hold the band are rejected. Tangent-distance refits cost the same.
-  // Measured at 2 eps (sinumerik_poly, moves per block): lhchips 3.82 ->
-  // 4.19, insole 3.00 -> 3.31, flower 3.89 -> 4.34, cameo 2.66 -> 2.64;
-  // the butterflies at 0.01 mm 472 -> 320 and 522 -> 402 control points.
-  // The price: fewer knots turn the curve a little more (flower: C2 breaks
-  // 781 -> 971 against the input's 826, cycle 2871 -> 2878 s).
-  o.fit.foot_point_mode = FootPointMode::kTangentDistance;
   return o;
 }
 

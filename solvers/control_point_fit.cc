@@ -233,32 +233,11 @@ ControlPointFitOutput FitControlPoints(const ControlPointFitOptions& options,
   Solve(&state, /*free_parameters=*/false);
   if (options.foot_point_rounds > 0) {
     double previous_max = std::numeric_limits<double>::infinity();
-    // kTangentDistance keeps its best round: a tangent-distance step from a
-    // curve still far from the points can overshoot.
-    // Judged by the sum of squares, which the solves lower; the largest
-    // residual need not fall every round.
-    std::vector<double> best_control_points, best_parameters, best_residuals;
-    double best_sum = std::numeric_limits<double>::infinity();
     for (int round = 0;; ++round) {
       const BSplineCurve current = CurrentCurve(state);
       ReprojectParameters(current, input.points, options.projection, &state.parameters,
                           &out.residuals_mm);
       const double max_residual = MaxOf(out.residuals_mm);
-      if (tangent_mode) {
-        double sum = 0.0;
-        for (double r : out.residuals_mm) sum += r * r;
-        if (sum < best_sum) {
-          best_sum = sum;
-          best_control_points = state.control_points;
-          best_parameters = state.parameters;
-          best_residuals = out.residuals_mm;
-        } else {
-          state.control_points = best_control_points;
-          state.parameters = best_parameters;
-          out.residuals_mm = best_residuals;
-          break;
-        }
-      }
       const bool on_target =
           options.target_residual_mm > 0.0 && max_residual <= options.target_residual_mm;
       const bool stalled = options.min_round_improvement > 0.0 &&

@@ -35,8 +35,8 @@ enum class FootPointMode {
   // deviation mostly across the curve: the residual's component along the
   // previous curve's tangent at the foot point counts only
   // tangential_weight (problems/data_residual.h). Still one linear solve a
-  // round, and it reaches the foot-point optimum in a few rounds where the
-  // point-distance refit creeps; the best round is kept.
+  // round, and it gets near the foot-point optimum in a few rounds where the
+  // point-distance refit creeps.
   kTangentDistance,
 };
 
