@@ -58,6 +58,7 @@ class FixedParameterDataResidual final : public ceres::SizedCostFunction<3, 3, 3
       : FixedParameterDataResidual(basis, point_mm, weight) {
     projector_ = Eigen::Matrix3d::Identity() -
                  (1.0 - tangential_weight) * unit_tangent * unit_tangent.transpose();
+    projected_ = true;
   }
 
   // Looks the span and basis values up for u in `knots` (cubic, clamped).
@@ -80,13 +81,23 @@ class FixedParameterDataResidual final : public ceres::SizedCostFunction<3, 3, 3
     for (int j = 0; j < kCubicOrder; ++j) {
       d += scaled_basis_[j] * Eigen::Map<const Eigen::Vector3d>(parameters[j]);
     }
+    // The point-distance form (the default fit's hot path) skips the
+    // identity product.
     Eigen::Map<Eigen::Vector3d> r(residuals);
-    r = projector_ * d;
+    if (projected_) {
+      r = projector_ * d;
+    } else {
+      r = d;
+    }
     if (jacobians == nullptr) return true;
     for (int j = 0; j < kCubicOrder; ++j) {
       if (jacobians[j] == nullptr) continue;
       Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> jac(jacobians[j]);
-      jac = scaled_basis_[j] * projector_;
+      if (projected_) {
+        jac = scaled_basis_[j] * projector_;
+      } else {
+        jac = scaled_basis_[j] * Eigen::Matrix3d::Identity();
+      }
     }
     return true;
   }
@@ -103,6 +114,7 @@ class FixedParameterDataResidual final : public ceres::SizedCostFunction<3, 3, 3
   const double sqrt_weight_;
   std::array<double, kCubicOrder> scaled_basis_;  // sqrt(w) N_j(u_i)
   Eigen::Matrix3d projector_ = Eigen::Matrix3d::Identity();
+  bool projected_ = false;  // projector_ set (tangent-distance form)
 };
 
 class FreeParameterDataResidual {

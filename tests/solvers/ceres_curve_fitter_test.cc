@@ -248,6 +248,10 @@ TEST(CeresCurveFitter, InvalidOptionsAreNamedByIsValid) {
   options.fit.bend_weight = -1.0;
   EXPECT_FALSE(options.IsValid(&why));
   EXPECT_EQ(why.rfind("fit.bend_weight", 0), 0u) << why;
+  options = CeresCurveFitterOptions();
+  options.fit.tangential_weight = 1.5;  // outside [0, 1]
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_EQ(why.rfind("fit.tangential_weight", 0), 0u) << why;
 }
 
 }  // namespace

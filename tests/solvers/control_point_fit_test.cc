@@ -235,14 +235,6 @@ TEST(FitControlPoints, TangentDistanceGetsNearTheTrueDistanceOptimumWherePointDi
   for (std::size_t i = 0; i < points.size(); ++i) EXPECT_LE(d[i], t.residuals_mm[i] + 1e-12);
 }
 
-TEST(FitControlPoints, TangentialWeightOutsideZeroToOneIsRejected) {
-  ControlPointFitOptions options;
-  options.tangential_weight = 1.5;
-  std::string why;
-  EXPECT_FALSE(options.IsValid(&why));
-  EXPECT_NE(why.find("tangential_weight"), std::string::npos) << why;
-}
-
 TEST(FitControlPoints, LinearSolversAgreeOnTheSameProblem) {
   const auto noisy = AddGaussianNoise(CircleArc(6.0, 2.0, 30).points, 0.002, 3);
   const ControlPointFitInput in = InputFor(noisy, UniformCubicKnots(8));
