@@ -1,16 +1,13 @@
 #pragma once
 // G01 files carry no tolerance (paper, summary). The CAM system chose its
 // points so that each segment stays within its chordal tolerance of the
-// surface curve; that deviation can be read back from the points: at a
-// smooth vertex (small turning angle) the circle through P_{i-1}, P_i,
-// P_{i+1} has curvature k = 2 sin(theta) / |P_{i+1} - P_{i-1}|, and a segment
-// of length d leaves that circle by the sagitta k d^2 / 8. The estimate is a
-// high percentile of those sagittas. The paper advises fitting with half of
-// it, which fits a one-sided check only. Under the two-sided band the chords
-// already sit up to the estimate inside the curve they approximate, and a
-// smooth curve through the points bulges about as much off the chords, so a
-// tolerance below the estimate leaves no room to smooth: twice it is
-// suggested (ToleranceEstimateOptions::suggested_factor).
+// surface curve; the estimate is a high percentile of the chord sagittas at
+// the smooth vertices (geometry/chord_sagitta.h). The paper advises fitting
+// with half of it, which fits a one-sided check only. Under the two-sided
+// band the chords already sit up to the estimate inside the curve they
+// approximate, and a smooth curve through the points bulges about as much
+// off the chords, so a tolerance below the estimate leaves no room to
+// smooth: twice it is suggested (ToleranceEstimateOptions::suggested_factor).
 
 #include <cstddef>
 

@@ -115,6 +115,9 @@ void AddCeresFitterRows(const std::string& prefix, Outer outer, std::vector<FitO
   t->push_back(Int(SUB_FIELD(given_knots_foot_point_rounds), Closed(0, 1000),
                    "when > 0: foot-point rounds, without the stall stop, of a fit on given knots "
                    "(knot removal and re-placement)"));
+  t->push_back(Double(SUB_FIELD(alternating_below_chordal_ratio), Closed(0, 1e3),
+                      "tangent foot points: a request whose tolerance is below this x its "
+                      "points' chordal tolerance uses alternating (0: never)"));
   AddControlPointFitRows(
       prefix + "fit.", [outer](auto& o) -> auto& { return outer(o).fit; }, t);
 }

@@ -2,6 +2,8 @@
 
 #include <glog/logging.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -91,6 +93,38 @@ AnalyticSamples PlaneSine(double amplitude_mm, double x_length_mm, int count) {
   }
   std::ostringstream g;
   g << "plane_sine(amplitude_mm=" << a << ", x_length_mm=" << x_length_mm << ", count=" << count
+    << ")";
+  s.generator = g.str();
+  return s;
+}
+
+AnalyticSamples EllipseCamChords(double a_mm, double b_mm, double sagitta_mm) {
+  CHECK_GT(a_mm, 0.0);
+  CHECK_GT(b_mm, 0.0);
+  CHECK_GT(sagitta_mm, 0.0);
+  const auto at = [&](double t) {
+    return Eigen::Vector3d(a_mm * std::cos(t), b_mm * std::sin(t), 0.0);
+  };
+  const auto curvature = [&](double t) {
+    const double sn = std::sin(t), cs = std::cos(t);
+    return a_mm * b_mm / std::pow(a_mm * a_mm * sn * sn + b_mm * b_mm * cs * cs, 1.5);
+  };
+  AnalyticSamples s;
+  double t = 0.0;
+  Push(&s, at(t), curvature(t), 0.0);
+  while (t < M_PI) {
+    double step = 1e-3;
+    while (t + 1.05 * step <= M_PI) {
+      const double longer = 1.05 * step;
+      const Eigen::Vector3d p = at(t), q = at(t + longer), m = at(t + longer / 2);
+      if ((m - p).cross(q - p).norm() / (q - p).norm() > sagitta_mm) break;
+      step = longer;
+    }
+    t = std::min(M_PI, t + step);
+    Push(&s, at(t), curvature(t), 0.0);
+  }
+  std::ostringstream g;
+  g << "ellipse_cam_chords(a_mm=" << a_mm << ", b_mm=" << b_mm << ", sagitta_mm=" << sagitta_mm
     << ")";
   s.generator = g.str();
   return s;

@@ -41,6 +41,14 @@ AnalyticSamples StraightLine(const Eigen::Vector3d& from, const Eigen::Vector3d&
 // equally spaced in x. kappa = A |sin x| / (1 + A^2 cos^2 x)^{3/2}, tau = 0.
 AnalyticSamples PlaneSine(double amplitude_mm, double x_length_mm, int count);
 
+// Half ellipse (a cos t, b sin t, 0), t in [0, pi], cut into chords as a CAM
+// system cuts a curve: each chord as long as it can be with its midpoint
+// sagitta at most sagitta_mm (long chords on the flanks, short ones at the
+// tips; parameter steps grown by 5 % from 1e-3 rad, the sagitta taken at
+// the parameter midpoint). kappa = a b / (a^2 sin^2 t +
+// b^2 cos^2 t)^{3/2}, tau = 0.
+AnalyticSamples EllipseCamChords(double a_mm, double b_mm, double sagitta_mm);
+
 // A designed curvature jump: a straight segment along +X of line_length_mm
 // ending at the origin, continued tangentially (G1) by a counter-clockwise
 // circle arc of radius_mm through arc_angle_rad. Curvature jumps 0 -> 1/R at

@@ -47,6 +47,12 @@ CeresCurveFitterOptions DefaultSpanC2FitOptions() {
   // hold the band are rejected. Measured at 2 eps (sinumerik): moves per
   // block flower 2.49 -> 2.60, cameo 2.22 -> 2.26, lhchips 2.89 -> 2.93.
   o.given_knots_foot_point_rounds = 8;
+  // Only with fit.foot_point_mode = tangent (an option): below 2x a span's
+  // own chordal tolerance tangent refits cost time and knots. mb31's first
+  // 25,000 lines at 0.001 mm: 4,832 control points in 91 s unguarded, 4,414
+  // in 53 s guarded (alternating: 4,386 in 47 s); at 2 eps the guarded
+  // option keeps its gains (butterfly 2,575: 377 control points).
+  o.alternating_below_chordal_ratio = 2.0;
   return o;
 }
 

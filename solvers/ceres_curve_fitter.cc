@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "geometry/bspline_kernel.h"
+#include "geometry/chord_sagitta.h"
 #include "geometry/cubic_degree.h"
 #include "solvers/energy_weight_scaling.h"
 #include "solvers/foot_point_parameters.h"
@@ -77,6 +78,18 @@ std::string Describe(const char* what, int rounds, int control_points, double ma
   return s.str();
 }
 
+// The chordal tolerance the request's points were cut at: the 95th
+// percentile of their vertex sagittas (0 without smooth vertices). Vertices
+// that do not turn are skipped: the band fit's samples along long segments
+// are among the points.
+double ChordalToleranceOf(const std::vector<Eigen::Vector3d>& points) {
+  ChordSagittaOptions vertices;
+  vertices.min_turn_angle_rad = 1e-6;
+  std::vector<double> sagittas;
+  AppendVertexSagittas(points, vertices, &sagittas);
+  return PercentileInPlace(&sagittas, 0.95);
+}
+
 }  // namespace
 
 bool CeresCurveFitterOptions::IsValid(std::string* why) const {
@@ -92,6 +105,9 @@ bool CeresCurveFitterOptions::IsValid(std::string* why) const {
   }
   if (max_rounds < 1) return fail("max_rounds < 1");
   if (given_knots_foot_point_rounds < 0) return fail("given_knots_foot_point_rounds < 0");
+  if (!(alternating_below_chordal_ratio >= 0.0)) {
+    return fail("alternating_below_chordal_ratio must be >= 0");
+  }
   if (!(initial_control_points_per_point >= 0.0 && initial_control_points_per_point <= 1.0)) {
     return fail("initial_control_points_per_point must be in [0, 1]");
   }
@@ -148,6 +164,12 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
                                           options_.weight_scaling, input.points.size());
   }
   if (options_.stop_rounds_at_tolerance) fit_options.target_residual_mm = request.tolerance_mm;
+  if (fit_options.foot_point_mode == FootPointMode::kTangentDistance &&
+      options_.alternating_below_chordal_ratio > 0.0 &&
+      request.tolerance_mm <
+          options_.alternating_below_chordal_ratio * ChordalToleranceOf(input.points)) {
+    fit_options.foot_point_mode = FootPointMode::kAlternating;
+  }
   if (!request.knots.empty()) {
     // The caller's knot vector, once (knot removal tries these).
     input.knots = request.knots;

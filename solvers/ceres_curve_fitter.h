@@ -61,6 +61,12 @@ struct CeresCurveFitterOptions {
   // and parameters that have not converged reject vectors that would hold
   // the band. 0: the fit options as they are.
   int given_knots_foot_point_rounds = 0;
+  // With fit.foot_point_mode = kTangentDistance: a request whose tolerance
+  // is below this x its points' own chordal tolerance (the 95th percentile
+  // of their vertex sagittas, geometry/chord_sagitta.h) is fitted with
+  // kAlternating instead; 0: never. There the curve must hug the chords and
+  // tangent refits only cost time and control points (README, method).
+  double alternating_below_chordal_ratio = 0.0;
 
   bool IsValid(std::string* why) const;
 };

@@ -252,6 +252,44 @@ TEST(CeresCurveFitter, InvalidOptionsAreNamedByIsValid) {
   options.fit.tangential_weight = 1.5;  // outside [0, 1]
   EXPECT_FALSE(options.IsValid(&why));
   EXPECT_EQ(why.rfind("fit.tangential_weight", 0), 0u) << why;
+  options = CeresCurveFitterOptions();
+  options.alternating_below_chordal_ratio = -1.0;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("alternating_below_chordal_ratio"), std::string::npos) << why;
+}
+
+TEST(CeresCurveFitter, TangentRefitsGiveWayToAlternatingBelowThePointsOwnChordalTolerance) {
+  // CAM chords of an ellipse cut at 0.005 mm of sagitta; one fit on given
+  // knots, all rounds run (no stop at the tolerance), so the foot-point
+  // mode alone decides the curve.
+  FitRequest request;
+  request.points = EllipseCamChords(20.0, 2.0, 0.005).points;
+  request.knots = ClampedUniformKnots(16, 3);
+  CeresCurveFitterOptions alternating;
+  alternating.stop_rounds_at_tolerance = false;
+  alternating.fit.foot_point_rounds = 4;
+  CeresCurveFitterOptions tangent = alternating;
+  tangent.fit.foot_point_mode = FootPointMode::kTangentDistance;
+  CeresCurveFitterOptions guarded = tangent;
+  guarded.alternating_below_chordal_ratio = 2.0;
+  // The guard's reading of the points' chordal tolerance, from the sagittas
+  // the CAM cut left (checked in tests/geometry/chord_sagitta_test.cc):
+  // between 0.004 and 0.008 mm, so 2x it lies between the two tolerances.
+  for (const double tolerance : {0.004, 0.02}) {
+    request.tolerance_mm = tolerance;
+    const FitResult a = CeresCurveFitter(alternating).Fit(request);
+    const FitResult t = CeresCurveFitter(tangent).Fit(request);
+    const FitResult g = CeresCurveFitter(guarded).Fit(request);
+    ASSERT_TRUE(a.usable && t.usable && g.usable) << a.message << t.message << g.message;
+    double modes_apart = 0.0;
+    for (std::size_t i = 0; i < a.curve.control_points.size(); ++i) {
+      modes_apart = std::max(modes_apart,
+                             (a.curve.control_points[i] - t.curve.control_points[i]).norm());
+    }
+    ASSERT_GT(modes_apart, 1e-3) << "the two modes must give different curves here";
+    const FitResult& expected = tolerance < 0.008 ? a : t;
+    EXPECT_EQ(g.curve.control_points, expected.curve.control_points) << "tolerance " << tolerance;
+  }
 }
 
 }  // namespace

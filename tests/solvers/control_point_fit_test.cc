@@ -185,27 +185,9 @@ TEST(FitControlPoints, TangentDistanceGetsNearTheTrueDistanceOptimumWherePointDi
   // points (a long chord on a flat stretch, many short ones at a tip), and
   // the point-distance refits pay for that parameter error round after
   // round: the tangent-distance ones get close to the joint optimum.
-  std::vector<Eigen::Vector3d> points;
-  {
-    // Ellipse x = 20 cos t, y = 2 sin t, t in [0, pi], chords cut where the
-    // sagitta reaches 0.005 mm (as CAM output): long chords on the flanks,
-    // short ones at the tips.
-    const auto at = [](double t) {
-      return Eigen::Vector3d(20 * std::cos(t), 2 * std::sin(t), 0);
-    };
-    double t = 0.0;
-    points.push_back(at(t));
-    while (t < M_PI) {
-      double step = 1e-3;
-      while (t + 2 * step <= M_PI) {
-        const Eigen::Vector3d a = at(t), b = at(t + 2 * step), m = at(t + step);
-        if ((m - a).cross(b - a).norm() / (b - a).norm() > 0.005) break;
-        step *= 1.05;
-      }
-      t = std::min(M_PI, t + step);
-      points.push_back(at(t));
-    }
-  }
+  // Ellipse 20 x 2 mm cut where the sagitta reaches 0.005 mm (as CAM
+  // output): long chords on the flanks, short ones at the tips.
+  const std::vector<Eigen::Vector3d> points = EllipseCamChords(20.0, 2.0, 0.005).points;
   const ControlPointFitInput in = InputFor(points, UniformCubicKnots(16));
   ControlPointFitOptions free;
   free.foot_point_mode = FootPointMode::kFreeParameters;
@@ -225,8 +207,8 @@ TEST(FitControlPoints, TangentDistanceGetsNearTheTrueDistanceOptimumWherePointDi
     const auto d = DistancesToCurve(c, points);
     return *std::max_element(d.begin(), d.end());
   };
-  // Measured: sums 1.2e-6 (free), 0.043 (alternating), 4.6e-4 (tangent);
-  // largest distances 0.0003, 0.058 and 0.0064 mm.
+  // Measured (35 points): sums 4.8e-7 (free), 0.023 (alternating), 2.4e-4
+  // (tangent); largest distances 0.0004, 0.058 and 0.0069 mm.
   EXPECT_LT(st, 0.05 * sa);
   EXPECT_LT(max_of(t.curve), 0.25 * max_of(a.curve));
   EXPECT_LE(sf, st);  // the joint solve stays the better one, at many times the cost
