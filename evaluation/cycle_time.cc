@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "geometry/bspline_kernel.h"
 
@@ -47,20 +48,97 @@ double RadiusSpeedLimit(double radius_mm, const MachineLimits& limits) {
                   std::cbrt(limits.max_jerk_mm_per_s3 * radius_mm * radius_mm));
 }
 
-// Junction-deviation corner speed for unit directions a (in) and b (out)
-// between moves at least `shorter_move_mm` long.
-double JunctionSpeedLimit(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                          double shorter_move_mm, const MachineLimits& limits) {
+// The corner arc of the junction-deviation model at a vertex: the tool
+// runs it at `speed` or less from `tangent_mm` before the vertex to
+// `tangent_mm` after it (0: the bound holds at the vertex only).
+struct CornerArc {
+  double speed = kInfinity;
+  double tangent_mm = 0.0;
+};
+
+// The corner arc for unit directions a (in) and b (out) between moves at
+// least `shorter_move_mm` long.
+CornerArc JunctionArc(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double shorter_move_mm,
+                      const MachineLimits& limits) {
   const double cos_phi = std::clamp(a.dot(b), -1.0, 1.0);
   const double cos_half = std::sqrt(0.5 * (1.0 + cos_phi));  // cos(phi / 2)
-  if (cos_half >= 1.0) return kInfinity;
+  if (cos_half >= 1.0) return {};
   double radius_mm = limits.junction_deviation_mm * cos_half / (1.0 - cos_half);
+  CornerArc arc;
   if (limits.corner_arc_within_moves) {
     // Tangent length R tan(phi/2) <= half the shorter move.
     const double sin_half = std::sqrt(std::max(0.0, 1.0 - cos_half * cos_half));
-    if (sin_half > 0.0) radius_mm = std::min(radius_mm, 0.5 * shorter_move_mm * cos_half / sin_half);
+    if (sin_half > 0.0) {
+      radius_mm = std::min(radius_mm, 0.5 * shorter_move_mm * cos_half / sin_half);
+      arc.tangent_mm = cos_half > 0.0 ? radius_mm * sin_half / cos_half : 0.0;
+    }
   }
-  return RadiusSpeedLimit(radius_mm, limits);
+  arc.speed = RadiusSpeedLimit(radius_mm, limits);
+  return arc;
+}
+
+// The speed bound of a corner arc holds along the arc, not only at its
+// vertex: the segments within arc.tangent_mm of station i run at most
+// arc.speed, and a segment the arc ends inside is split there (a new
+// station without a bound of its own). `arcs` has one entry per station.
+// Without this a dense polyline would speed up between its vertices where
+// the arcs leave no straight part, faster than the circle they run on.
+void CoverCornerArcs(const std::vector<CornerArc>& arcs, std::vector<double>* lengths,
+                     std::vector<double>* stations, std::vector<double>* caps) {
+  const std::size_t m = lengths->size();
+  CHECK_EQ(arcs.size(), m + 1);
+  struct Cover {
+    double length_mm = 0.0;
+    double speed = kInfinity;
+  };
+  std::vector<Cover> head(m), tail(m);  // partial cover from a segment's start / end
+  for (std::size_t s = 0; s <= m; ++s) {
+    const CornerArc& arc = arcs[s];
+    if (!(arc.tangent_mm > 0.0) || !(arc.speed < kInfinity)) continue;
+    double rest = arc.tangent_mm;
+    for (std::size_t j = s; rest > 0.0 && j < m; ++j) {
+      if (rest >= (*lengths)[j]) {
+        (*caps)[j] = std::min((*caps)[j], arc.speed);
+        rest -= (*lengths)[j];
+      } else {
+        head[j] = {std::max(head[j].length_mm, rest), std::min(head[j].speed, arc.speed)};
+        rest = 0.0;
+      }
+    }
+    rest = arc.tangent_mm;
+    for (std::size_t j = s; rest > 0.0 && j > 0; --j) {
+      const std::size_t k = j - 1;
+      if (rest >= (*lengths)[k]) {
+        (*caps)[k] = std::min((*caps)[k], arc.speed);
+        rest -= (*lengths)[k];
+      } else {
+        tail[k] = {std::max(tail[k].length_mm, rest), std::min(tail[k].speed, arc.speed)};
+        rest = 0.0;
+      }
+    }
+  }
+  std::vector<double> new_lengths, new_stations = {(*stations)[0]}, new_caps;
+  for (std::size_t j = 0; j < m; ++j) {
+    const double length = (*lengths)[j], cap = (*caps)[j];
+    const double h = head[j].length_mm, t = tail[j].length_mm;
+    std::vector<std::pair<double, double>> pieces;  // (length, cap) in path order
+    if (h + t >= length) {
+      pieces.push_back({length, std::min({cap, head[j].speed, tail[j].speed})});
+    } else {
+      if (h > 0.0) pieces.push_back({h, std::min(cap, head[j].speed)});
+      pieces.push_back({length - h - t, cap});
+      if (t > 0.0) pieces.push_back({t, std::min(cap, tail[j].speed)});
+    }
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      if (k > 0) new_stations.push_back(kInfinity);
+      new_lengths.push_back(pieces[k].first);
+      new_caps.push_back(pieces[k].second);
+    }
+    new_stations.push_back((*stations)[j + 1]);
+  }
+  *lengths = std::move(new_lengths);
+  *stations = std::move(new_stations);
+  *caps = std::move(new_caps);
 }
 
 }  // namespace
@@ -145,10 +223,13 @@ double EstimatePolylineCycleTime(const Polyline& points, const std::vector<doubl
                             length * limits.block_rate_per_s));
   }
   std::vector<double> station(lengths.size() + 1, kInfinity);
+  std::vector<CornerArc> arcs(lengths.size() + 1);
   for (std::size_t i = 1; i < lengths.size(); ++i) {
-    station[i] = JunctionSpeedLimit(directions[i - 1], directions[i],
-                                    std::min(lengths[i - 1], lengths[i]), limits);
+    arcs[i] = JunctionArc(directions[i - 1], directions[i], std::min(lengths[i - 1], lengths[i]),
+                          limits);
+    station[i] = arcs[i].speed;
   }
+  CoverCornerArcs(arcs, &lengths, &station, &caps);
   return ScanCycleTime(lengths, station, caps, limits.max_acceleration_mm_per_s2);
 }
 
@@ -161,6 +242,7 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
   Eigen::Vector3d previous_end_tangent = Eigen::Vector3d::Zero();
   double previous_radius_limit = kInfinity;  // curvature bound at the last station
   double previous_span_mm = kInfinity;       // arc length of the last knot span
+  std::vector<std::pair<std::size_t, CornerArc>> junction_arcs;  // (station, its arc)
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const BSplineCurve& curve = curves[c];
     const double speed = CommandedSpeed(feed_mm_per_min[c], limits);
@@ -228,15 +310,18 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
         caps[i] = std::min(caps[i], span_mm * limits.block_rate_per_s);
       }
       if (junction_station != kNoJunction) {
-        station[junction_station] =
-            std::min(station[junction_station],
-                     JunctionSpeedLimit(junction_in, junction_out,
-                                        std::min(previous_span_mm, span_mm), limits));
+        const CornerArc arc =
+            JunctionArc(junction_in, junction_out, std::min(previous_span_mm, span_mm), limits);
+        station[junction_station] = std::min(station[junction_station], arc.speed);
+        junction_arcs.push_back({junction_station, arc});
       }
       previous_span_mm = span_mm;
     }
   }
   if (lengths.empty()) return 0.0;
+  std::vector<CornerArc> arcs(station.size());
+  for (const auto& [at, arc] : junction_arcs) arcs[at] = arc;
+  CoverCornerArcs(arcs, &lengths, &station, &caps);
   return ScanCycleTime(lengths, station, caps, limits.max_acceleration_mm_per_s2);
 }
 

@@ -14,7 +14,11 @@
 //   neighbouring corner arcs do not overlap. Without that, a dense G01
 //   polyline on a circle of radius r would corner as if it were a circle of
 //   radius 8 d / phi^2, far larger than r for short moves, and run faster than
-//   the circle it approximates; with it, it runs as that circle does.
+//   the circle it approximates; with it, it runs as that circle does. The
+//   bound then holds along the arc, over its tangent length either side of
+//   the vertex, not at the vertex alone: where the arcs cover the moves end
+//   to end the tool cannot speed up between vertices. Without
+//   corner_arc_within_moves (grbl) the bound is at the vertex only.
 //   Spline station with curvature k: v <= sqrt(a_max / k), v <= cbrt(j_max / k^2),
 //   on the sample segments either side of it too (a bound along the curve).
 //   An interior knot where a curve is only C0 (degree-1 G1 fallbacks) and a
@@ -48,8 +52,8 @@ struct MachineLimits {
   double block_rate_per_s = 1000.0;
   // Junction deviation of the G01 corner model (mm).
   double junction_deviation_mm = 0.01;
-  // The corner arc of the junction model fits on the two moves (see above);
-  // false gives grbl's plain junction deviation.
+  // The corner arc of the junction model fits on the two moves and bounds the
+  // speed along itself (see above); false gives grbl's plain junction deviation.
   bool corner_arc_within_moves = true;
   // Spacing of the curvature samples along a spline (mm): each knot span
   // gets one uniform parameter step per this length of its control polygon.

@@ -1,7 +1,7 @@
 // The cycle-time estimate against answers found another way: closed forms
 // for a straight line under trapezoidal motion and a circle at its
 // centripetal limit, and a time-stepped simulation of a zigzag whose
-// corners are passed at the junction-deviation speed.
+// corner arcs are run at the junction-deviation speed.
 
 #include <gtest/gtest.h>
 
@@ -67,19 +67,31 @@ TEST(CycleTimeAnchor, CircleRunsAtItsCentripetalLimit) {
               chord_rel * (length / vj + vj / kAccel));
 }
 
-// Time to run segments of `length` with corner speed `corner` between them,
-// cruise speed `cruise`, acceleration `accel`, rest to rest, by stepping the
-// motion in time: accelerate unless the braking curve to the next corner
-// (or the end) is reached, never above cruise.
-double SimulateZigzag(int segments, double length, double cruise, double corner, double accel) {
+// Time to run segments of `length` with corner speed `corner` within
+// `arc_half_mm` of each vertex between them (0: at the vertex only), cruise
+// speed `cruise`, acceleration `accel`, rest to rest, by stepping the motion
+// in time: accelerate unless the braking curve to the next corner zone (or
+// the end) is reached, never above cruise, never above `corner` inside a zone.
+double SimulateZigzag(int segments, double length, double cruise, double corner, double accel,
+                      double arc_half_mm) {
   double t = 0.0, x = 0.0, v = 0.0;
   const double total = segments * length;
   while (x < total) {
-    const int k = static_cast<int>(x / length);  // segment index
-    const double next_stop = std::min(total, (k + 1) * length);
-    const double next_speed = next_stop >= total ? 0.0 : corner;
-    const double brake = std::sqrt(next_speed * next_speed + 2.0 * accel * (next_stop - x));
-    const double v_next = std::min({v + accel * kSimStepS, cruise, brake});
+    double limit = cruise;
+    // Braking to every zone ahead and to the end (the nearest binds, but a
+    // later one cannot be looser, so the next two suffice).
+    const int k = static_cast<int>(x / length);
+    for (int vertex = k; vertex <= k + 2 && vertex <= segments; ++vertex) {
+      const double p = vertex * length;
+      const bool end = vertex == segments;
+      const double zone_start = end ? total : p - arc_half_mm;
+      const double speed = end ? 0.0 : corner;
+      if (vertex > 0 && !end && std::abs(x - p) <= arc_half_mm) limit = std::min(limit, corner);
+      if (vertex > 0 && zone_start > x) {
+        limit = std::min(limit, std::sqrt(speed * speed + 2.0 * accel * (zone_start - x)));
+      }
+    }
+    const double v_next = std::min(v + accel * kSimStepS, limit);
     const double dx = 0.5 * (v + v_next) * kSimStepS;
     if (dx <= 0.0) break;  // stopped exactly at the end
     x += dx;
@@ -101,16 +113,25 @@ TEST(CycleTimeAnchor, ZigzagWithJunctionDeviationMatchesASimulation) {
     zigzag.push_back(zigzag.back() + kLength * Eigen::Vector3d(std::cos(a), std::sin(a), 0));
   }
   // The corner speed of the junction-deviation model (grbl): the arc that
-  // passes within d of the vertex, R = d cos(phi/2) / (1 - cos(phi/2)).
+  // passes within d of the vertex, R = d cos(phi/2) / (1 - cos(phi/2)); it
+  // is run from R tan(phi/2) before the vertex to as far after it.
   const double r = l.junction_deviation_mm * std::cos(kTurn / 2) / (1 - std::cos(kTurn / 2));
   const double corner = std::min(std::sqrt(kAccel * r), std::cbrt(kJerk * r * r));
-  const double expected = SimulateZigzag(kSegments, kLength, kFeed / 60.0, corner, kAccel);
-  const double estimate = EstimatePolylineCycleTime(zigzag, std::vector<double>(kSegments, kFeed), l);
+  const double arc_half = r * std::tan(kTurn / 2);
+  const std::vector<double> feeds(kSegments, kFeed);
+  const double expected = SimulateZigzag(kSegments, kLength, kFeed / 60.0, corner, kAccel, arc_half);
+  const double estimate = EstimatePolylineCycleTime(zigzag, feeds, l);
   EXPECT_NEAR(estimate, expected, kSimulationRelTol * expected);
   // The same zigzag as a degree-1 spline (a G1 fallback of the fit) slows
   // at its knots exactly as the G01 program at its vertices.
   EXPECT_NEAR(EstimateSplineCycleTime({BSplineFromControlPoints(zigzag, 1)}, {kFeed}, l), estimate,
               kClosedFormRelTol * estimate);
+  // grbl's plain junction (no arc on the moves) holds the speed at the
+  // vertex only, and the tool accelerates right after it.
+  l.corner_arc_within_moves = false;
+  const double plain = SimulateZigzag(kSegments, kLength, kFeed / 60.0, corner, kAccel, 0.0);
+  EXPECT_NEAR(EstimatePolylineCycleTime(zigzag, feeds, l), plain, kSimulationRelTol * plain);
+  EXPECT_LT(plain, expected);
 }
 
 }  // namespace

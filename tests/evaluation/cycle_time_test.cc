@@ -110,6 +110,26 @@ TEST(CycleTime, ADenseChordedCircleCornersNoFasterThanTheCircle) {
   EXPECT_LT(EstimatePolylineCycleTime(circle.points, feeds, l), 0.7 * circle_time);
 }
 
+// With long chords the corner arcs cover the moves end to end (each one's
+// tangent length is half a move): the polyline runs on arcs of radius
+// r cos(phi / 2) throughout and may not speed up between vertices, where a
+// bound at the vertices alone lets it gain up to v^2 + a L between them
+// (measured: 3.8 % faster than the arcs).
+TEST(CycleTime, ACoarselyChordedCircleRunsAtTheCircleSpeedBetweenVerticesToo) {
+  constexpr double kRadius = 2.0, kAccel = 2000.0, kFeed = 6000.0;
+  MachineLimits l = Unlimited();
+  l.max_acceleration_mm_per_s2 = kAccel;
+  const int turns = 5;
+  const AnalyticSamples circle = CircleArc(kRadius, 2 * M_PI * turns, 36 * turns + 1);  // 10 deg
+  const std::vector<double> feeds(circle.points.size() - 1, kFeed);
+  const double phi = 2 * M_PI / 36;
+  const double arc_radius = kRadius * std::cos(phi / 2);
+  const double v = std::sqrt(kAccel * arc_radius);
+  const double length = (circle.points.size() - 1) * 2 * kRadius * std::sin(phi / 2);
+  const double arcs_time = length / v + v / kAccel;
+  EXPECT_NEAR(EstimatePolylineCycleTime(circle.points, feeds, l), arcs_time, 0.005 * arcs_time);
+}
+
 TEST(MachineLimits, InvalidValuesAreRejected) {
   std::string why;
   EXPECT_TRUE(MachineLimits().IsValid(&why)) << why;
