@@ -70,11 +70,18 @@ std::vector<double> RefinedKnotValues(const CeresCurveFitterOptions& options,
   return values;
 }
 
+// Why a refinement ended without a usable fit: the last fit was either out
+// of tolerance or, within it, had an imposed end tangent come out reversed.
 std::string Describe(const char* what, int rounds, int control_points, double max_mm,
-                     double tolerance_mm) {
+                     double tolerance_mm, bool tangent_reversed) {
   std::ostringstream s;
-  s << what << " after " << rounds << " rounds with " << control_points
-    << " control points: max deviation " << max_mm << " mm > tolerance " << tolerance_mm << " mm";
+  s << what << " after " << rounds << " rounds with " << control_points << " control points: ";
+  if (tangent_reversed && max_mm <= tolerance_mm) {
+    s << "within tolerance (max deviation " << max_mm << " mm) but an imposed end tangent "
+      << "reversed";
+  } else {
+    s << "max deviation " << max_mm << " mm > tolerance " << tolerance_mm << " mm";
+  }
   return s.str();
 }
 
@@ -207,7 +214,7 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     }
     if (round >= options_.max_rounds) {
       result.message = Describe("max_rounds cap hit", round, num_cp, fit.max_residual_mm,
-                                request.tolerance_mm);
+                                request.tolerance_mm, reversed);
       return finish(result);
     }
     std::vector<double> next;
@@ -225,7 +232,7 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
     if (next_cp > cap || next_cp <= num_cp) {
       result.message = Describe(next_cp <= num_cp ? "no knot could be inserted"
                                                   : "max_control_points cap hit",
-                                round, num_cp, fit.max_residual_mm, request.tolerance_mm);
+                                round, num_cp, fit.max_residual_mm, request.tolerance_mm, reversed);
       return finish(result);
     }
     input.knots = std::move(next);

@@ -83,6 +83,21 @@ TEST(CeresCurveFitter, ReportsUnreachableToleranceAsUnusable) {
   EXPECT_NE(rounds.message.find("max_rounds cap hit"), std::string::npos) << rounds.message;
 }
 
+// A refinement that ends on a cap after fits within the tolerance whose
+// imposed end tangent came out reversed says so, not "deviation >
+// tolerance" with a deviation below it.
+TEST(CeresCurveFitter, ACapHitAfterReversedTangentsNamesTheTangent) {
+  FitRequest request = RequestFor(StraightLine({0, 0, 0}, {10, 0, 0}, 11).points, 0.01);
+  request.start_tangent = Eigen::Vector3d(-1, 0, 0);  // against the points
+  request.max_control_points = 6;
+  const FitResult r = CeresCurveFitter(CeresCurveFitterOptions()).Fit(request);
+  EXPECT_FALSE(r.usable);
+  EXPECT_NE(r.message.find("cap hit"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("tangent reversed"), std::string::npos) << r.message;
+  EXPECT_LE(r.reported_max_error_mm, 0.01);
+  EXPECT_EQ(r.message.find("> tolerance"), std::string::npos) << r.message;
+}
+
 TEST(CeresCurveFitter, HonoursRequestedEndTangents) {
   FitRequest request = RequestFor(CircleArc(5.0, 1.5, 60).points, kTightToleranceMm);
   const Eigen::Vector3d t0 = Eigen::Vector3d(0.0, 1.0, 0.0);  // the arc's own start tangent
