@@ -49,11 +49,15 @@ double RadiusSpeedLimit(double radius_mm, const MachineLimits& limits) {
 }
 
 // The corner arc of the junction-deviation model at a vertex: the tool
-// runs it at `speed` or less from `tangent_mm` before the vertex to
-// `tangent_mm` after it (0: the bound holds at the vertex only).
+// runs it at `speed` or less, over `half_length_mm` of path either side of
+// the vertex (0: the bound holds at the vertex only). That is half the
+// arc's own length R phi, not its tangent length R tan(phi / 2): the path
+// length stays the polyline's, and at a hairpin (R -> 0) the tangent
+// length tends to the junction deviation while the arc, and its time,
+// vanish.
 struct CornerArc {
   double speed = kInfinity;
-  double tangent_mm = 0.0;
+  double half_length_mm = 0.0;
 };
 
 // The corner arc for unit directions a (in) and b (out) between moves at
@@ -70,7 +74,7 @@ CornerArc JunctionArc(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double
     const double sin_half = std::sqrt(std::max(0.0, 1.0 - cos_half * cos_half));
     if (sin_half > 0.0) {
       radius_mm = std::min(radius_mm, 0.5 * shorter_move_mm * cos_half / sin_half);
-      arc.tangent_mm = cos_half > 0.0 ? radius_mm * sin_half / cos_half : 0.0;
+      if (limits.corner_arc_time) arc.half_length_mm = radius_mm * std::acos(cos_half);  // R phi / 2
     }
   }
   arc.speed = RadiusSpeedLimit(radius_mm, limits);
@@ -78,7 +82,7 @@ CornerArc JunctionArc(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double
 }
 
 // The speed bound of a corner arc holds along the arc, not only at its
-// vertex: the segments within arc.tangent_mm of station i run at most
+// vertex: the segments within arc.half_length_mm of station i run at most
 // arc.speed, and a segment the arc ends inside is split there (a new
 // station without a bound of its own). `arcs` has one entry per station.
 // Without this a dense polyline would speed up between its vertices where
@@ -94,8 +98,8 @@ void CoverCornerArcs(const std::vector<CornerArc>& arcs, std::vector<double>* le
   std::vector<Cover> head(m), tail(m);  // partial cover from a segment's start / end
   for (std::size_t s = 0; s <= m; ++s) {
     const CornerArc& arc = arcs[s];
-    if (!(arc.tangent_mm > 0.0) || !(arc.speed < kInfinity)) continue;
-    double rest = arc.tangent_mm;
+    if (!(arc.half_length_mm > 0.0) || !(arc.speed < kInfinity)) continue;
+    double rest = arc.half_length_mm;
     for (std::size_t j = s; rest > 0.0 && j < m; ++j) {
       if (rest >= (*lengths)[j]) {
         (*caps)[j] = std::min((*caps)[j], arc.speed);
@@ -105,7 +109,7 @@ void CoverCornerArcs(const std::vector<CornerArc>& arcs, std::vector<double>* le
         rest = 0.0;
       }
     }
-    rest = arc.tangent_mm;
+    rest = arc.half_length_mm;
     for (std::size_t j = s; rest > 0.0 && j > 0; --j) {
       const std::size_t k = j - 1;
       if (rest >= (*lengths)[k]) {

@@ -15,9 +15,9 @@
 //   polyline on a circle of radius r would corner as if it were a circle of
 //   radius 8 d / phi^2, far larger than r for short moves, and run faster than
 //   the circle it approximates; with it, it runs as that circle does. The
-//   bound then holds along the arc, over its tangent length either side of
-//   the vertex, not at the vertex alone: where the arcs cover the moves end
-//   to end the tool cannot speed up between vertices. Without
+//   bound then holds along the arc (over half its length R phi either side
+//   of the vertex), not at the vertex alone: where the arcs cover the moves
+//   end to end the tool cannot speed up between vertices. Without
 //   corner_arc_within_moves (grbl) the bound is at the vertex only.
 //   Spline station with curvature k: v <= sqrt(a_max / k), v <= cbrt(j_max / k^2),
 //   on the sample segments either side of it too (a bound along the curve).
@@ -55,6 +55,10 @@ struct MachineLimits {
   // The corner arc of the junction model fits on the two moves and bounds the
   // speed along itself (see above); false gives grbl's plain junction deviation.
   bool corner_arc_within_moves = true;
+  // With corner_arc_within_moves: the arc's bound holds along the arc, so
+  // its traversal takes time (see above); false bounds the vertex only, the
+  // estimate before 2026-12-21.
+  bool corner_arc_time = true;
   // Spacing of the curvature samples along a spline (mm): each knot span
   // gets one uniform parameter step per this length of its control polygon.
   double spline_sample_spacing_mm = 0.1;

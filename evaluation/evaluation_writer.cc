@@ -72,6 +72,7 @@ void WriteLimits(const MachineLimits& l, JsonWriter* w) {
       .Field("block_rate_per_s", l.block_rate_per_s)
       .Field("junction_deviation_mm", l.junction_deviation_mm)
       .Field("corner_arc_within_moves", l.corner_arc_within_moves)
+      .Field("corner_arc_time", l.corner_arc_time)
       .Field("spline_sample_spacing_mm", l.spline_sample_spacing_mm)
       .EndObject();
 }

@@ -246,6 +246,9 @@ void AddEvaluationRows(std::vector<FitOptionBinding>* t) {
   t->push_back(Bool(KEY_FIELD(machine.corner_arc_within_moves),
                     "cycle time: the corner arc fits on its two moves (false: grbl's plain "
                     "junction deviation)"));
+  t->push_back(Bool(KEY_FIELD(machine.corner_arc_time),
+                    "cycle time: the corner arc's speed bound holds along the arc (false: at "
+                    "the vertex only)"));
   t->push_back(Double(KEY_FIELD(machine.spline_sample_spacing_mm), OpenLow(0, kBig),
                       "cycle time: curvature sample spacing along splines (mm)"));
 }

@@ -114,10 +114,10 @@ TEST(CycleTimeAnchor, ZigzagWithJunctionDeviationMatchesASimulation) {
   }
   // The corner speed of the junction-deviation model (grbl): the arc that
   // passes within d of the vertex, R = d cos(phi/2) / (1 - cos(phi/2)); it
-  // is run from R tan(phi/2) before the vertex to as far after it.
+  // is run over its length R phi, centred on the vertex.
   const double r = l.junction_deviation_mm * std::cos(kTurn / 2) / (1 - std::cos(kTurn / 2));
   const double corner = std::min(std::sqrt(kAccel * r), std::cbrt(kJerk * r * r));
-  const double arc_half = r * std::tan(kTurn / 2);
+  const double arc_half = r * kTurn / 2;
   const std::vector<double> feeds(kSegments, kFeed);
   const double expected = SimulateZigzag(kSegments, kLength, kFeed / 60.0, corner, kAccel, arc_half);
   const double estimate = EstimatePolylineCycleTime(zigzag, feeds, l);

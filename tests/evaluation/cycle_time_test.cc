@@ -111,7 +111,8 @@ TEST(CycleTime, ADenseChordedCircleCornersNoFasterThanTheCircle) {
 }
 
 // With long chords the corner arcs cover the moves end to end (each one's
-// tangent length is half a move): the polyline runs on arcs of radius
+// tangent length is half a move, its length nearly a move): the polyline
+// runs on arcs of radius
 // r cos(phi / 2) throughout and may not speed up between vertices, where a
 // bound at the vertices alone lets it gain up to v^2 + a L between them
 // (measured: 3.8 % faster than the arcs).
@@ -128,6 +129,22 @@ TEST(CycleTime, ACoarselyChordedCircleRunsAtTheCircleSpeedBetweenVerticesToo) {
   const double length = (circle.points.size() - 1) * 2 * kRadius * std::sin(phi / 2);
   const double arcs_time = length / v + v / kAccel;
   EXPECT_NEAR(EstimatePolylineCycleTime(circle.points, feeds, l), arcs_time, 0.005 * arcs_time);
+}
+
+// At a hairpin the corner arc's radius, and its length, go to 0 (its
+// tangent length does not: it tends to the junction deviation): the tool
+// stops at the vertex, no slower than grbl's vertex-only junction says.
+TEST(CycleTime, AHairpinCostsTheStopAtItsVertexOnly) {
+  MachineLimits l;
+  const Polyline hairpin = {{0, 0, 0}, {10, 0, 0}, {0, 1e-9, 0}};
+  const std::vector<double> feeds(2, 3000.0);
+  const double arcs = EstimatePolylineCycleTime(hairpin, feeds, l);
+  l.corner_arc_within_moves = false;
+  const double vertex_only = EstimatePolylineCycleTime(hairpin, feeds, l);
+  EXPECT_NEAR(arcs, vertex_only, 1e-6 * vertex_only);
+  // Both stop there: twice the rest-to-rest time of one 10 mm move.
+  const double one_move = EstimatePolylineCycleTime({{0, 0, 0}, {10, 0, 0}}, {3000.0}, l);
+  EXPECT_NEAR(vertex_only, 2 * one_move, 1e-3 * one_move);
 }
 
 TEST(MachineLimits, InvalidValuesAreRejected) {
