@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -125,15 +126,16 @@ void CoverCornerArcs(const std::vector<CornerArc>& arcs, std::vector<double>* le
   for (std::size_t j = 0; j < m; ++j) {
     const double length = (*lengths)[j], cap = (*caps)[j];
     const double h = head[j].length_mm, t = tail[j].length_mm;
-    std::vector<std::pair<double, double>> pieces;  // (length, cap) in path order
+    std::array<std::pair<double, double>, 3> pieces;  // (length, cap) in path order
+    std::size_t count = 0;
     if (h + t >= length) {
-      pieces.push_back({length, std::min({cap, head[j].speed, tail[j].speed})});
+      pieces[count++] = {length, std::min({cap, head[j].speed, tail[j].speed})};
     } else {
-      if (h > 0.0) pieces.push_back({h, std::min(cap, head[j].speed)});
-      pieces.push_back({length - h - t, cap});
-      if (t > 0.0) pieces.push_back({t, std::min(cap, tail[j].speed)});
+      if (h > 0.0) pieces[count++] = {h, std::min(cap, head[j].speed)};
+      pieces[count++] = {length - h - t, cap};
+      if (t > 0.0) pieces[count++] = {t, std::min(cap, tail[j].speed)};
     }
-    for (std::size_t k = 0; k < pieces.size(); ++k) {
+    for (std::size_t k = 0; k < count; ++k) {
       if (k > 0) new_stations.push_back(kInfinity);
       new_lengths.push_back(pieces[k].first);
       new_caps.push_back(pieces[k].second);
