@@ -100,27 +100,24 @@ void CoverCornerArcs(const std::vector<CornerArc>& arcs, std::vector<double>* le
   for (std::size_t s = 0; s <= m; ++s) {
     const CornerArc& arc = arcs[s];
     if (!(arc.half_length_mm > 0.0) || !(arc.speed < kInfinity)) continue;
-    double rest = arc.half_length_mm;
-    for (std::size_t j = s; rest > 0.0 && j < m; ++j) {
-      if (rest >= (*lengths)[j]) {
-        (*caps)[j] = std::min((*caps)[j], arc.speed);
-        rest -= (*lengths)[j];
-      } else {
-        head[j] = {std::max(head[j].length_mm, rest), std::min(head[j].speed, arc.speed)};
-        rest = 0.0;
+    // Outward from the vertex, one way: whole segments are capped, the one
+    // the arc ends inside is covered in part from the vertex's side.
+    const auto walk = [&](bool forward, std::vector<Cover>* partial) {
+      double rest = arc.half_length_mm;
+      for (std::size_t n = 0; rest > 0.0 && (forward ? s + n < m : n < s); ++n) {
+        const std::size_t k = forward ? s + n : s - 1 - n;
+        if (rest >= (*lengths)[k]) {
+          (*caps)[k] = std::min((*caps)[k], arc.speed);
+          rest -= (*lengths)[k];
+        } else {
+          Cover& c = (*partial)[k];
+          c = {std::max(c.length_mm, rest), std::min(c.speed, arc.speed)};
+          rest = 0.0;
+        }
       }
-    }
-    rest = arc.half_length_mm;
-    for (std::size_t j = s; rest > 0.0 && j > 0; --j) {
-      const std::size_t k = j - 1;
-      if (rest >= (*lengths)[k]) {
-        (*caps)[k] = std::min((*caps)[k], arc.speed);
-        rest -= (*lengths)[k];
-      } else {
-        tail[k] = {std::max(tail[k].length_mm, rest), std::min(tail[k].speed, arc.speed)};
-        rest = 0.0;
-      }
-    }
+    };
+    walk(/*forward=*/true, &head);
+    walk(/*forward=*/false, &tail);
   }
   std::vector<double> new_lengths, new_stations = {(*stations)[0]}, new_caps;
   for (std::size_t j = 0; j < m; ++j) {
