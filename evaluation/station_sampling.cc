@@ -81,13 +81,18 @@ void ArcLengthTable(const BSplineCurve& curve, double spacing_mm, std::vector<do
   }
 }
 
-// Equal arc-length steps of at most h along a curve of degree >= 2.
+// Equal arc-length steps along a curve of degree >= 2, as many as make them
+// nearest to h (round, not ceil: ceil(L/h) steps are shorter than h by up to
+// half, so a spline output had more stations per mm than the G01 input it
+// replaced, and a corner between pieces, whose finite-difference curvature
+// is 2 sin(phi) over the chord of its neighbours, read up to twice the
+// input's at the same corner).
 void AddCurve(const BSplineCurve& curve, std::size_t source, bool skip_first,
               const StationRule& rule, Stations* out) {
   std::vector<double> table_u, table_s;
   ArcLengthTable(curve, rule.spacing_mm, &table_u, &table_s);
   const double length = table_s.back();
-  const int steps = std::max(1, static_cast<int>(std::ceil(length / rule.spacing_mm)));
+  const int steps = std::max(1, static_cast<int>(std::lround(length / rule.spacing_mm)));
   std::size_t i = 0;
   for (int k = skip_first ? 1 : 0; k <= steps; ++k) {
     double u = curve.EndParameter();

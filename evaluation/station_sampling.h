@@ -10,8 +10,9 @@
 //   long_segment_factor * h gets ceil(L / h) - 1 new equally spaced points
 //   (the paper's "add new points on long segments", so that the five-point
 //   stencil of dk/ds spans about 4 h and not the whole line).
-// - A curve of degree >= 2 gets ceil(L / h) equal arc-length steps; both
-//   ends are stations, so a joint between pieces is a station like any other.
+// - A curve of degree >= 2 gets round(L / h) (at least 1) equal arc-length
+//   steps, the count nearest to the input's resolution; both ends are
+//   stations, so a joint between pieces is a station like any other.
 // - A join between consecutive pieces appears once. Stations closer than the
 //   merge distance are then merged (ReducePoints), as the paper reduces points
 //   before any finite difference.

@@ -110,9 +110,10 @@ std::string FitSummaryMarkdown(const FitReportInput& r, const PathEvaluation& in
   md << "# tpfit fit: " << r.input_file << "\n\n";
   md << "tolerance " << r.tolerance_mm << " mm, dialect " << r.dialect << ", software "
      << r.software_version << "\n\n";
-  md << "Both sides are evaluated alike: the paper's finite differences on stations at most "
+  md << "Both sides are evaluated alike: the paper's finite differences on stations about h = "
      << Number(output.station_spacing_mm) << " mm apart (the input's median segment length; "
-     << "polylines keep their vertices), corners = turning angle above "
+     << "polylines keep their vertices, curves get the equal steps nearest to h), corners = "
+     << "turning angle above "
      << Number(input.options.corner_angle_rad * 180.0 / M_PI) << " deg or a hard break. "
      << "Analytic spline values are a separate row.\n\n";
   md << "| quantity | input | output |\n|---|---|---|\n";

@@ -195,13 +195,43 @@ TEST(StationSampling, CurveStationsAreEquallySpacedAndJoinsAppearOnce) {
   std::size_t joins = 0;
   for (std::size_t i = 1; i < st.points_mm.size(); ++i) {
     const double gap = (st.points_mm[i] - st.points_mm[i - 1]).norm();
-    EXPECT_LE(gap, rule.spacing_mm * (1 + 1e-3)) << i;
-    EXPECT_GT(gap, 0.5 * rule.spacing_mm) << i;  // equal steps of L / ceil(L / h) >= h / 2
+    // Equal steps of L / round(L / h): within h/2 of h for any curve longer
+    // than h/2 (both are longer than 1.5 h, so within h/4 here), chords a
+    // little shorter than the arcs.
+    EXPECT_LE(gap, 1.25 * rule.spacing_mm * (1 + 1e-3)) << i;
+    EXPECT_GT(gap, 0.7 * rule.spacing_mm) << i;
     if (st.source_index[i] != st.source_index[i - 1]) ++joins;
   }
   EXPECT_EQ(joins, 1u);
   EXPECT_EQ(st.points_mm.front(), a.Evaluate(a.StartParameter()));
   EXPECT_NEAR((st.points_mm.back() - b.Evaluate(b.EndParameter())).norm(), 0.0, 1e-12);
+}
+
+// A curve gets the station count nearest to L / h, not the next one up: a
+// spline replacing G01 moves of length h is then seen at the input's own
+// resolution. A straight cubic 2.3 h long gets 2 steps (ceil: 3, of 0.77 h),
+// and at a corner between two such pieces the finite-difference curvature,
+// 2 sin(phi) over the neighbours' chord, is the corner's at moves of 1.15 h.
+TEST(StationSampling, ACurveGetsTheStepCountNearestToItsLengthOverH) {
+  StationRule rule;
+  rule.spacing_mm = 0.15;
+  const Eigen::Vector3d corner(0.345, 0, 0);
+  const BSplineCurve in = BSplineFromControlPoints(
+      {Eigen::Vector3d::Zero(), corner / 3, 2 * corner / 3, corner}, /*degree=*/3);
+  const Eigen::Vector3d out_end = corner + Eigen::Vector3d(0, 0.345, 0);
+  const BSplineCurve out = BSplineFromControlPoints(
+      {corner, corner + (out_end - corner) / 3, corner + 2 * (out_end - corner) / 3, out_end},
+      /*degree=*/3);
+  const Stations st = CurveStations({in, out}, rule);
+  ASSERT_EQ(st.points_mm.size(), 5u);  // 2 steps a piece, the join once
+  EXPECT_NEAR((st.points_mm[1] - Eigen::Vector3d(0.1725, 0, 0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((st.points_mm[2] - corner).norm(), 0.0, 1e-12);
+  const Stations one = CurveStations({in}, [] {
+    StationRule r;
+    r.spacing_mm = 0.5;  // L / h = 0.69: one step
+    return r;
+  }());
+  EXPECT_EQ(one.points_mm.size(), 2u);
 }
 
 }  // namespace
