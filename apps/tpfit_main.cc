@@ -13,6 +13,7 @@
 #include "apps/command_registry.h"
 #include "apps/common_flags.h"
 #include "apps/log_filter.h"
+#include "apps/repeated_set_flags.h"
 #include "experiments/fit_option_table.h"
 
 namespace tpfit::apps {
@@ -137,6 +138,7 @@ int main(int argc, char** argv) {
     }
     storage.push_back(a);
   }
+  storage = tpfit::apps::JoinRepeatedSetFlags(storage);
   std::vector<char*> args;
   args.push_back(argv[0]);
   for (std::string& a : storage) args.push_back(a.data());

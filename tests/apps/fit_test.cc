@@ -171,5 +171,32 @@ TEST(FitCommandErrors, MissingInputAndBadTolerancesFailWithoutOutput) {
   std::filesystem::remove_all(dir);
 }
 
+// gflags keeps only the last of a repeated string flag; tpfit folds every
+// --set together, so each is applied, and a key in two of them is refused.
+TEST(FitCommandOptions, RepeatedSetFlagsAreAllAppliedAndAKeyInTwoIsRefused) {
+  const std::filesystem::path dir = FreshDirectory("tpfit_fit_repeated_set");
+  const std::string input = std::string(TPFIT_DATA_DIR) + "/gcode/ledfloor_fusion360_small_contour.nc";
+  const std::string out = (dir / "o.nc").string();
+  ASSERT_EQ(RunTpfit("fit " + input + " -o " + out + " --out " + (dir / "r").string() +
+                         " --figures=false --set method=paper --set=tolerance_mm=0.05 "
+                         "-set soft_break_tangent_window=4",
+                     dir / "log"),
+            0)
+      << ReadAll(dir / "log");
+  const YAML::Node options = YAML::LoadFile((dir / "r" / "fit.json").string())["options"];
+  EXPECT_EQ(options["method"].as<std::string>(), "paper");
+  EXPECT_DOUBLE_EQ(options["tolerance_mm"].as<double>(), 0.05);
+  EXPECT_EQ(options["soft_break_tangent_window"].as<int>(), 4);
+
+  std::filesystem::remove(out);
+  EXPECT_EQ(RunTpfit("fit " + input + " -o " + out + " --set method=paper --set method=span",
+                     dir / "log"),
+            1);
+  EXPECT_NE(ReadAll(dir / "log").find("'method' given twice"), std::string::npos)
+      << ReadAll(dir / "log");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace tpfit
