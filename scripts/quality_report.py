@@ -12,7 +12,9 @@ motion block, C2
 breaks, max curvature and cycle-time estimate of input and output (the same
 evaluation on both sides), control points and fit time.
 
-usage: quality_report.py TPFIT_BINARY OUT_DIR FILE...
+usage: quality_report.py [--set KEY=VALUE,...] [--methods M,...] TPFIT_BINARY OUT_DIR FILE...
+--set adds the same option overrides to every fit (e.g. a variant under study;
+the table's header names them); --methods limits the methods (default: paper,span).
 A FILE named "butterfly" is generated: Fay's butterfly curve (6 mm scale),
 written as G01 chords whose sagitta is 0.005 mm (a CAM chordal tolerance),
 1,973 points. "butterfly@S" is the same curve at scale S mm: at 10.25 it has
@@ -21,6 +23,7 @@ Writes OUT_DIR/quality.md and OUT_DIR/quality.csv. Standard library only."""
 import csv, json, math, os, re, subprocess, sys, time
 
 METHODS = ["paper", "span"]
+EXTRA_SET = ""  # --set: overrides added to every fit
 
 
 def write_butterfly(path, scale=6.0, sagitta=0.005):
@@ -73,7 +76,7 @@ def poly_fit(binary, path, tol, method, work):
     out_nc = os.path.join(work, "fitted_poly.nc")
     r = subprocess.run([binary, "fit", path, "--tolerance", "%.6g" % tol, "-o", out_nc,
                         "--dialect", "sinumerik_poly", "--out", work, "--figures=false",
-                        "--set", "method=" + method], capture_output=True, text=True)
+                        "--set", "method=" + method + EXTRA_SET], capture_output=True, text=True)
     if r.returncode != 0:
         return {"poly_error": r.stderr.strip().splitlines()[-1] if r.stderr else "rc %d" % r.returncode}
     d = json.load(open(os.path.join(work, "fit.json")))
@@ -91,7 +94,7 @@ def fit(binary, path, tol, method, work):
     t0 = time.time()
     r = subprocess.run([binary, "fit", path, "--tolerance", "%.6g" % tol, "-o", out_nc,
                         "--dialect", "sinumerik", "--out", work, "--figures=false",
-                        "--set", "method=" + method], capture_output=True, text=True)
+                        "--set", "method=" + method + EXTRA_SET], capture_output=True, text=True)
     wall = time.time() - t0
     if r.returncode != 0:
         return {"error": r.stderr.strip().splitlines()[-1] if r.stderr else "rc %d" % r.returncode}
@@ -128,9 +131,19 @@ def fit(binary, path, tol, method, work):
 
 
 def main():
-    if len(sys.argv) < 4:
+    global METHODS, EXTRA_SET
+    args = sys.argv[1:]
+    while args and args[0] in ("--set", "--methods"):
+        if len(args) < 2:
+            sys.exit(__doc__)
+        if args[0] == "--set":
+            EXTRA_SET += "," + args[1]
+        else:
+            METHODS = args[1].split(",")
+        args = args[2:]
+    if len(args) < 3:
         sys.exit(__doc__)
-    binary, out_dir, files = sys.argv[1], sys.argv[2], sys.argv[3:]
+    binary, out_dir, files = args[0], args[1], args[2:]
     os.makedirs(out_dir, exist_ok=True)
     rows = []
     for i, path in enumerate(files):
@@ -175,6 +188,8 @@ def main():
             rev = ""
         f.write("Made on %s by `scripts/quality-report.sh`%s. " % (
             time.strftime("%Y-%m-%d"), " at commit " + rev if rev else ""))
+        if EXTRA_SET:
+            f.write("Every fit with `--set %s`. " % EXTRA_SET[1:])
         f.write("eps: the CAM chordal tolerance read back "
                 "by `tpfit fit --estimate_tolerance`; 2eps rows use max(0.01, 2 eps), and a file whose 2 eps is under "
                 "0.01 mm has one row per method. Fitted "
