@@ -30,12 +30,22 @@ CeresCurveFitterOptions DefaultC2FitOptions() {
 
 CeresCurveFitterOptions DefaultSpanC2FitOptions() {
   CeresCurveFitterOptions o = DefaultC2FitOptions();
-  o.weight_scaling = EnergyWeightScaling::kSimilarity;
-  // Measured on the butterfly at 2x its chordal tolerance (tests/pipeline):
-  // any fairing weight that matters pulls the curve off the band and buys
-  // knots (bend 0.001: 1416 control points against 758 at 0); the
-  // two-sided band itself bounds the wiggle between points.
-  o.fit.bend_weight = 0.0;
+  // Tangent-distance refits let the points slide along the curve, which
+  // frees knots; without fairing they also let the curve turn inside a wide
+  // band where the input runs straight. A bend energy scaled per point,
+  // (h/L)^2 tolerance^2 / L^2, means the same on a 5 mm span and on a
+  // 500 mm one; scaled tolerance^2 / L^2 alone it grows with L^2 and costs
+  // a long span knots. Measured at 2 eps, sinumerik, against alternating
+  // refits without fairing (control points): insole 5,647 -> 4,936, cameo
+  // 15,977 -> 14,213, tiger 30,551 -> 27,859, mb31 32,481 -> 30,088, flower
+  // 6,678 -> 6,305 (C2 781 -> 809, input 826; without the bend energy 973);
+  // at 0.01 mm the 2,575-point butterfly 504 -> 438, the 1,973-point one
+  // 419 -> 535. The same weights scaled tolerance^2 / L^2 (bend 1e-3):
+  // 1,973-point butterfly 694.
+  o.weight_scaling = EnergyWeightScaling::kPerPoint;
+  o.fit.bend_weight = 2.0;
+  o.fit.foot_point_mode = FootPointMode::kTangentDistance;
+  o.fit.tangential_weight = 0.5;
   o.max_control_points = 100000;
   o.max_rounds = 60;
   // A whole span starts with a few knots (a 4-point start on a long span is
@@ -47,11 +57,9 @@ CeresCurveFitterOptions DefaultSpanC2FitOptions() {
   // hold the band are rejected. Measured at 2 eps (sinumerik): moves per
   // block flower 2.49 -> 2.60, cameo 2.22 -> 2.26, lhchips 2.89 -> 2.93.
   o.given_knots_foot_point_rounds = 8;
-  // Only with fit.foot_point_mode = tangent (an option): below 2x a span's
-  // own chordal tolerance tangent refits cost time and knots. mb31's first
-  // 25,000 lines at 0.001 mm: 4,832 control points in 91 s unguarded, 4,414
-  // in 53 s guarded (alternating: 4,386 in 47 s); at 2 eps the guarded
-  // option keeps its gains (butterfly 2,575: 377 control points).
+  // Tangent refits below 2x a span's own chordal tolerance cost time and
+  // knots: mb31's first 25,000 lines at 0.001 mm, 4,832 control points in
+  // 91 s unguarded, 4,414 in 53 s guarded (alternating: 4,386 in 47 s).
   o.alternating_below_chordal_ratio = 2.0;
   return o;
 }

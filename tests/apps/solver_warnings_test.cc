@@ -31,7 +31,8 @@ TEST(SolverWarnings, StepFailuresAreCountedNotPrintedUnlessAsked) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   // The first 3,000 lines of the insole finishing pass (real CAM data): at
-  // 2 eps, sinumerik, some of its knot vectors make Ceres retry a step.
+  // 2 eps, sinumerik, with point-distance refits and no fairing (the span
+  // fit's first default), some of its knot vectors make Ceres retry a step.
   const std::filesystem::path input = dir / "insole_head.gcode";
   {
     std::ifstream in(std::string(TPFIT_DATA_DIR) + "/gcode/gsender_insole_surface_finish.gcode");
@@ -41,7 +42,9 @@ TEST(SolverWarnings, StepFailuresAreCountedNotPrintedUnlessAsked) {
   }
   const std::string fit = "fit " + input.string() +
                           " --tolerance 0.0672512 --dialect sinumerik --figures=false -o " +
-                          (dir / "out.mpf").string();
+                          (dir / "out.mpf").string() +
+                          " --set span.c2_fit.fit.foot_point_mode=alternating,"
+                          "span.c2_fit.fit.bend_weight=0,span.c2_fit.weight_scaling=similarity";
   std::string log;
   // A deprecated key spelling (same value as the default) logs a warning of
   // tpfit's own, which must still show.

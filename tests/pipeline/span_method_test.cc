@@ -289,6 +289,16 @@ bool RunsBackwardsForTest(const BSplineCurve& c, const std::vector<Eigen::Vector
   return false;
 }
 
+// The span C2 fit as it was before tangent refits with per-point fairing
+// became its default: point-distance (alternating) refits, no bend energy.
+// The guards below were found on fits of that kind; they stay tested on
+// them, since the default's own fits may not reproduce those cases.
+void UsePointDistanceRefitsWithoutFairing(FitPipelineOptions* o) {
+  o->span.c2_fit.fit.foot_point_mode = FootPointMode::kAlternating;
+  o->span.c2_fit.fit.bend_weight = 0.0;
+  o->span.c2_fit.weight_scaling = EnergyWeightScaling::kSimilarity;
+}
+
 // The G1 run of stellabee's raster finish (real CAM data, a quantised
 // height field) through `mark`, at most 60 moves either side of it; empty
 // when no run passes within 1 um.
@@ -350,6 +360,7 @@ TEST(SpanMethod, NoFittedPieceRunsBackwardsInsideTheBand) {
       o.tolerance_mm = tolerance;
       o.spline_output = true;
       o.span.reject_backtracking = reject;
+      UsePointDistanceRefitsWithoutFairing(&o);
       // The curvature ceiling also rejects most loops (they turn sharply):
       // lifted here, so that the backtracking check alone stands guard.
       o.span.max_curvature_ratio = 1e6;
@@ -392,6 +403,7 @@ TEST(SpanMethod, HalvesTooSharpInsideTheBandAreHalvedDeeperAndMissesAreNot) {
     o.tolerance_mm = tolerance;
     o.spline_output = true;
     o.span.max_splits_inside_band = inside_band_depth;
+    UsePointDistanceRefitsWithoutFairing(&o);
     const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
     return FitRun(run, o, *fitter);
   };
@@ -421,7 +433,9 @@ TEST(SpanMethod, HalvesTooSharpInsideTheBandAreHalvedDeeperAndMissesAreNot) {
 // tangent-distance refits judge each knot vector nearer its foot-point
 // optimum, so the knot search keeps fewer control points than with
 // point-distance refits, inside the band both ways (independent code).
-// Measured: 423 against 502 control points.
+// Measured without fairing, tangential weight 0.1: 423 against 502 control
+// points. The default (tangential weight 0.5, per-point bend energy) keeps
+// fewer than the point-distance fit without fairing: 438 against 502.
 TEST(SpanMethod, TangentDistanceRefitsKeepFewerControlPointsOnTheButterfly) {
   G1Run run;
   run.points_mm = ButterflyPoints();
@@ -430,7 +444,16 @@ TEST(SpanMethod, TangentDistanceRefitsKeepFewerControlPointsOnTheButterfly) {
     FitPipelineOptions o;
     o.tolerance_mm = 0.01;
     o.spline_output = true;
+    UsePointDistanceRefitsWithoutFairing(&o);
     o.span.c2_fit.fit.foot_point_mode = mode;
+    o.span.c2_fit.fit.tangential_weight = 0.1;
+    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+    return FitRun(run, o, *fitter);
+  };
+  const auto fit_default = [&] {
+    FitPipelineOptions o;
+    o.tolerance_mm = 0.01;
+    o.spline_output = true;
     const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
     return FitRun(run, o, *fitter);
   };
@@ -446,6 +469,10 @@ TEST(SpanMethod, TangentDistanceRefitsKeepFewerControlPointsOnTheButterfly) {
   EXPECT_LT(control_points(tangent) * 10, control_points(point) * 9)
       << control_points(tangent) << " vs " << control_points(point);
   ExpectPiecesInsideBothWays(run, tangent, 0.01, 20000);
+  const RunFitResult by_default = fit_default();
+  EXPECT_LT(control_points(by_default) * 20, control_points(point) * 19)
+      << control_points(by_default) << " vs " << control_points(point);
+  ExpectPiecesInsideBothWays(run, by_default, 0.01, 20000);
 }
 
 }  // namespace
