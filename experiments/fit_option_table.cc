@@ -118,6 +118,8 @@ void AddCeresFitterRows(const std::string& prefix, Outer outer, std::vector<FitO
   t->push_back(Double(SUB_FIELD(alternating_below_chordal_ratio), Closed(0, 1e3),
                       "tangent foot points: a request whose tolerance is below this x its "
                       "points' chordal tolerance uses alternating (0: never)"));
+  t->push_back(Bool(SUB_FIELD(fair_guarded_refits),
+                    "a request the chordal guard turns to alternating keeps its energy weights"));
   AddControlPointFitRows(
       prefix + "fit.", [outer](auto& o) -> auto& { return outer(o).fit; }, t);
 }

@@ -39,9 +39,11 @@ CeresCurveFitterOptions DefaultSpanC2FitOptions() {
   // refits without fairing (control points): insole 5,647 -> 4,936, cameo
   // 15,977 -> 14,213, tiger 30,551 -> 27,859, mb31 32,481 -> 30,088, flower
   // 6,678 -> 6,305 (C2 781 -> 809, input 826; without the bend energy 973);
-  // at 0.01 mm the 2,575-point butterfly 504 -> 438, the 1,973-point one
-  // 419 -> 535. The same weights scaled tolerance^2 / L^2 (bend 1e-3):
-  // 1,973-point butterfly 694.
+  // the same weights scaled tolerance^2 / L^2 (bend 1e-3) cost the
+  // 1,973-point butterfly 694 control points at 0.01 mm. Spans the guard
+  // below keeps on point distance are fitted unfaired
+  // (fair_guarded_refits = false): at 0.01 mm the butterflies 419 -> 383
+  // (1,973 points) and 504 -> 399 (2,575), against 535 and 438 faired.
   o.weight_scaling = EnergyWeightScaling::kPerPoint;
   o.fit.bend_weight = 2.0;
   o.fit.foot_point_mode = FootPointMode::kTangentDistance;

@@ -176,6 +176,11 @@ FitResult CeresCurveFitter::Fit(const FitRequest& request) const {
       request.tolerance_mm <
           options_.alternating_below_chordal_ratio * ChordalToleranceOf(input.points)) {
     fit_options.foot_point_mode = FootPointMode::kAlternating;
+    if (!options_.fair_guarded_refits) {
+      fit_options.stretch_weight = 0.0;
+      fit_options.bend_weight = 0.0;
+      fit_options.torsion_weight = 0.0;
+    }
   }
   if (!request.knots.empty()) {
     // The caller's knot vector, once (knot removal tries these).

@@ -67,6 +67,12 @@ struct CeresCurveFitterOptions {
   // kAlternating instead; 0: never. There the curve must hug the chords and
   // tangent refits only cost time and control points (README, method).
   double alternating_below_chordal_ratio = 0.0;
+  // Whether a request that alternating_below_chordal_ratio turns to
+  // kAlternating keeps its fairing energies. The fairing is there to hold
+  // back curves that tangent refits let slide; on point-distance refits
+  // that hug the chords it only costs knots (the 1,973-point butterfly at
+  // 0.01 mm: 419 control points unfaired, 535 faired). false: drops them.
+  bool fair_guarded_refits = false;
 
   bool IsValid(std::string* why) const;
 };

@@ -283,6 +283,7 @@ TEST(CeresCurveFitter, TangentRefitsGiveWayToAlternatingBelowThePointsOwnChordal
   CeresCurveFitterOptions alternating;
   alternating.stop_rounds_at_tolerance = false;
   alternating.fit.foot_point_rounds = 4;
+  alternating.fit.bend_weight = 0.0;  // unfaired: the guard drops fairing
   CeresCurveFitterOptions tangent = alternating;
   tangent.fit.foot_point_mode = FootPointMode::kTangentDistance;
   CeresCurveFitterOptions guarded = tangent;
@@ -305,6 +306,39 @@ TEST(CeresCurveFitter, TangentRefitsGiveWayToAlternatingBelowThePointsOwnChordal
     const FitResult& expected = tolerance < 0.008 ? a : t;
     EXPECT_EQ(g.curve.control_points, expected.curve.control_points) << "tolerance " << tolerance;
   }
+}
+
+// Below the guard's ratio a faired tangent request is fitted as an unfaired
+// alternating one: the fairing holds back sliding foot points, which the
+// guard has switched off. fair_guarded_refits keeps the fairing there.
+TEST(CeresCurveFitter, AGuardedRequestDropsItsFairingUnlessAskedToKeepIt) {
+  FitRequest request;
+  request.points = EllipseCamChords(20.0, 2.0, 0.005).points;
+  request.knots = ClampedUniformKnots(16, 3);
+  request.tolerance_mm = 0.004;  // below 2x the chords' own tolerance
+  CeresCurveFitterOptions alternating;
+  alternating.stop_rounds_at_tolerance = false;
+  alternating.fit.foot_point_rounds = 4;
+  alternating.fit.bend_weight = 0.0;
+  CeresCurveFitterOptions faired = alternating;
+  faired.fit.bend_weight = 1e-4;
+  CeresCurveFitterOptions guarded = faired;
+  guarded.fit.foot_point_mode = FootPointMode::kTangentDistance;
+  guarded.alternating_below_chordal_ratio = 2.0;
+  CeresCurveFitterOptions guarded_faired = guarded;
+  guarded_faired.fair_guarded_refits = true;
+  const FitResult a = CeresCurveFitter(alternating).Fit(request);
+  const FitResult f = CeresCurveFitter(faired).Fit(request);
+  const FitResult g = CeresCurveFitter(guarded).Fit(request);
+  const FitResult gf = CeresCurveFitter(guarded_faired).Fit(request);
+  ASSERT_TRUE(a.usable && f.usable && g.usable && gf.usable);
+  double apart = 0.0;
+  for (std::size_t i = 0; i < a.curve.control_points.size(); ++i) {
+    apart = std::max(apart, (a.curve.control_points[i] - f.curve.control_points[i]).norm());
+  }
+  ASSERT_GT(apart, 1e-6) << "the bend energy must change the curve here";
+  EXPECT_EQ(g.curve.control_points, a.curve.control_points);
+  EXPECT_EQ(gf.curve.control_points, f.curve.control_points);
 }
 
 }  // namespace
