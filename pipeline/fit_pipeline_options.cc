@@ -35,15 +35,15 @@ CeresCurveFitterOptions DefaultSpanC2FitOptions() {
   // band where the input runs straight. A bend energy scaled per point,
   // (h/L)^2 tolerance^2 / L^2, means the same on a 5 mm span and on a
   // 500 mm one; scaled tolerance^2 / L^2 alone it grows with L^2 and costs
-  // a long span knots. Measured at 2 eps, sinumerik, against alternating
-  // refits without fairing (control points): insole 5,647 -> 4,936, cameo
-  // 15,977 -> 14,213, tiger 30,551 -> 27,859, mb31 32,481 -> 30,088, flower
-  // 6,678 -> 6,305 (C2 781 -> 809, input 826; without the bend energy 973);
-  // the same weights scaled tolerance^2 / L^2 (bend 1e-3) cost the
-  // 1,973-point butterfly 694 control points at 0.01 mm. Spans the guard
-  // below keeps on point distance are fitted unfaired
-  // (fair_guarded_refits = false): at 0.01 mm the butterflies 419 -> 383
-  // (1,973 points) and 504 -> 399 (2,575), against 535 and 438 faired.
+  // a long span knots (bend 1e-3 so scaled: the 1,973-point butterfly 694
+  // control points at 0.01 mm). Spans the guard below keeps on point
+  // distance are fitted unfaired (fair_guarded_refits = false; that
+  // butterfly 383 against 535 faired). Measured against alternating refits
+  // without fairing (results/quality, sinumerik, control points) at 2 eps:
+  // insole 5,642 -> 4,849, cameo 15,987 -> 14,195, tiger 30,669 -> 27,621,
+  // mb31 32,480 -> 30,087, flower 6,678 -> 6,309 (C2 773 -> 806, input 826;
+  // tangent refits without the bend energy: 973); at 0.01 mm the butterflies
+  // 419 -> 383 and 504 -> 399.
   o.weight_scaling = EnergyWeightScaling::kPerPoint;
   o.fit.bend_weight = 2.0;
   o.fit.foot_point_mode = FootPointMode::kTangentDistance;
