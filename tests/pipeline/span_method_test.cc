@@ -433,9 +433,9 @@ TEST(SpanMethod, HalvesTooSharpInsideTheBandAreHalvedDeeperAndMissesAreNot) {
 // tangent-distance refits judge each knot vector nearer its foot-point
 // optimum, so the knot search keeps fewer control points than with
 // point-distance refits, inside the band both ways (independent code).
-// Measured without fairing, tangential weight 0.1: 423 against 502 control
+// Measured without fairing, tangential weight 0.1: 412 against 502 control
 // points. The default (tangential weight 0.5, per-point bend energy) keeps
-// fewer than the point-distance fit without fairing: 438 against 502.
+// fewer than the point-distance fit without fairing: 406 against 502.
 TEST(SpanMethod, TangentDistanceRefitsKeepFewerControlPointsOnTheButterfly) {
   G1Run run;
   run.points_mm = ButterflyPoints();
