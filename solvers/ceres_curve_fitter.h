@@ -71,7 +71,7 @@ struct CeresCurveFitterOptions {
   // kAlternating keeps its fairing energies. The fairing is there to hold
   // back curves that tangent refits let slide; on point-distance refits
   // that hug the chords it only costs knots (the 1,973-point butterfly at
-  // 0.01 mm: 419 control points unfaired, 535 faired). false: drops them.
+  // 0.01 mm: 383 control points unfaired, 535 faired). false: drops them.
   bool fair_guarded_refits = false;
 
   bool IsValid(std::string* why) const;
