@@ -23,7 +23,6 @@ Writes OUT_DIR/quality.md and OUT_DIR/quality.csv. Standard library only."""
 import csv, json, math, os, re, subprocess, sys, time
 
 METHODS = ["paper", "span"]
-EXTRA_SET = ""  # --set: overrides added to every fit
 
 
 def write_butterfly(path, scale=6.0, sagitta=0.005):
@@ -69,14 +68,19 @@ def motion_blocks(path):
     return n
 
 
-def poly_fit(binary, path, tol, method, work):
+def run_fit(binary, path, tol, options, dialect, out_nc, work):
+    """`tpfit fit` of PATH into OUT_NC with its report in WORK; OPTIONS is the --set text."""
+    os.makedirs(work, exist_ok=True)
+    return subprocess.run([binary, "fit", path, "--tolerance", "%.6g" % tol, "-o", out_nc,
+                           "--dialect", dialect, "--out", work, "--figures=false",
+                           "--set", options], capture_output=True, text=True)
+
+
+def poly_fit(binary, path, tol, options, work):
     """Block count and band of the file fitted again with the same settings and written in
     the sinumerik_poly dialect (its own run: the fit reserves that dialect's printing error)."""
-    os.makedirs(work, exist_ok=True)
     out_nc = os.path.join(work, "fitted_poly.nc")
-    r = subprocess.run([binary, "fit", path, "--tolerance", "%.6g" % tol, "-o", out_nc,
-                        "--dialect", "sinumerik_poly", "--out", work, "--figures=false",
-                        "--set", "method=" + method + EXTRA_SET], capture_output=True, text=True)
+    r = run_fit(binary, path, tol, options, "sinumerik_poly", out_nc, work)
     if r.returncode != 0:
         return {"poly_error": r.stderr.strip().splitlines()[-1] if r.stderr else "rc %d" % r.returncode}
     d = json.load(open(os.path.join(work, "fit.json")))
@@ -88,13 +92,10 @@ def poly_fit(binary, path, tol, method, work):
             "poly_violations": c["violations"] + c["path_violations"]}
 
 
-def fit(binary, path, tol, method, work):
-    os.makedirs(work, exist_ok=True)
+def fit(binary, path, tol, options, work):
     out_nc = os.path.join(work, "fitted.nc")
     t0 = time.time()
-    r = subprocess.run([binary, "fit", path, "--tolerance", "%.6g" % tol, "-o", out_nc,
-                        "--dialect", "sinumerik", "--out", work, "--figures=false",
-                        "--set", "method=" + method + EXTRA_SET], capture_output=True, text=True)
+    r = run_fit(binary, path, tol, options, "sinumerik", out_nc, work)
     wall = time.time() - t0
     if r.returncode != 0:
         return {"error": r.stderr.strip().splitlines()[-1] if r.stderr else "rc %d" % r.returncode}
@@ -131,15 +132,15 @@ def fit(binary, path, tol, method, work):
 
 
 def main():
-    global METHODS, EXTRA_SET
+    methods, extra_set = METHODS, ""
     args = sys.argv[1:]
     while args and args[0] in ("--set", "--methods"):
         if len(args) < 2:
             sys.exit(__doc__)
         if args[0] == "--set":
-            EXTRA_SET += "," + args[1]
+            extra_set += "," + args[1]
         else:
-            METHODS = args[1].split(",")
+            methods = args[1].split(",")
         args = args[2:]
     if len(args) < 3:
         sys.exit(__doc__)
@@ -158,11 +159,12 @@ def main():
         if tolerances[1][1] == 0.01:  # 2 eps under the floor: the same fit, once
             tolerances = [("0.01 = 2eps floor", 0.01)]
         for label, tol in tolerances:
-            for method in METHODS:
+            for method in methods:
                 work = os.path.join(out_dir, "work", "%s_%s_%s" % (name, label, method))
-                r = fit(binary, path, tol, method, work)
+                options = "method=" + method + extra_set
+                r = fit(binary, path, tol, options, work)
                 if "error" not in r:
-                    r.update(poly_fit(binary, path, tol, method, work + "_poly"))
+                    r.update(poly_fit(binary, path, tol, options, work + "_poly"))
                 r.update({"file": name, "eps_mm": eps, "tol_label": label, "tol_mm": tol,
                           "method": method})
                 rows.append(r)
@@ -188,8 +190,8 @@ def main():
             rev = ""
         f.write("Made on %s by `scripts/quality-report.sh`%s. " % (
             time.strftime("%Y-%m-%d"), " at commit " + rev if rev else ""))
-        if EXTRA_SET:
-            f.write("Every fit with `--set %s`. " % EXTRA_SET[1:])
+        if extra_set:
+            f.write("Every fit with `--set %s`. " % extra_set[1:])
         f.write("eps: the CAM chordal tolerance read back "
                 "by `tpfit fit --estimate_tolerance`; 2eps rows use max(0.01, 2 eps), and a file whose 2 eps is under "
                 "0.01 mm has one row per method. Fitted "

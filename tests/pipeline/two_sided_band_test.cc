@@ -10,8 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -21,6 +19,7 @@
 #include "io/gcode_reader.h"
 #include "pipeline/fit_output.h"
 #include "pipeline/fit_toolpath.h"
+#include "tests/apps/command_test_support.h"
 
 namespace tpfit {
 namespace {
@@ -187,9 +186,8 @@ constexpr std::size_t kLongFileLines = 100000;
 constexpr std::size_t kHeadLines = 30000;
 
 Program ReadForBand(const fs::path& path, double tolerance_mm) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << path;
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = tpfit::test::ReadAll(path);
+  EXPECT_FALSE(text.empty()) << path;
   const std::size_t lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
   if (tolerance_mm < 0.01 && lines > kLongFileLines) {
     std::size_t end = 0;

@@ -273,17 +273,28 @@ TEST(CeresCurveFitter, InvalidOptionsAreNamedByIsValid) {
   EXPECT_NE(why.find("alternating_below_chordal_ratio"), std::string::npos) << why;
 }
 
-TEST(CeresCurveFitter, TangentRefitsGiveWayToAlternatingBelowThePointsOwnChordalTolerance) {
-  // CAM chords of an ellipse cut at 0.005 mm of sagitta; one fit on given
-  // knots, all rounds run (no stop at the tolerance), so the foot-point
-  // mode alone decides the curve.
+// CAM chords of an ellipse cut at 0.005 mm of sagitta, on given knots: the
+// points of the chordal guard's tests.
+FitRequest EllipseChordsOnGivenKnots() {
   FitRequest request;
   request.points = EllipseCamChords(20.0, 2.0, 0.005).points;
   request.knots = ClampedUniformKnots(16, 3);
-  CeresCurveFitterOptions alternating;
-  alternating.stop_rounds_at_tolerance = false;
-  alternating.fit.foot_point_rounds = 4;
-  alternating.fit.bend_weight = 0.0;  // unfaired: the guard drops fairing
+  return request;
+}
+
+// One fit with all its rounds run (no stop at the tolerance), unfaired, so
+// the foot-point mode alone decides the curve.
+CeresCurveFitterOptions AlternatingAllRoundsUnfaired() {
+  CeresCurveFitterOptions o;
+  o.stop_rounds_at_tolerance = false;
+  o.fit.foot_point_rounds = 4;
+  o.fit.bend_weight = 0.0;
+  return o;
+}
+
+TEST(CeresCurveFitter, TangentRefitsGiveWayToAlternatingBelowThePointsOwnChordalTolerance) {
+  FitRequest request = EllipseChordsOnGivenKnots();
+  const CeresCurveFitterOptions alternating = AlternatingAllRoundsUnfaired();
   CeresCurveFitterOptions tangent = alternating;
   tangent.fit.foot_point_mode = FootPointMode::kTangentDistance;
   CeresCurveFitterOptions guarded = tangent;
@@ -312,14 +323,9 @@ TEST(CeresCurveFitter, TangentRefitsGiveWayToAlternatingBelowThePointsOwnChordal
 // alternating one: the fairing holds back sliding foot points, which the
 // guard has switched off. fair_guarded_refits keeps the fairing there.
 TEST(CeresCurveFitter, AGuardedRequestDropsItsFairingUnlessAskedToKeepIt) {
-  FitRequest request;
-  request.points = EllipseCamChords(20.0, 2.0, 0.005).points;
-  request.knots = ClampedUniformKnots(16, 3);
+  FitRequest request = EllipseChordsOnGivenKnots();
   request.tolerance_mm = 0.004;  // below 2x the chords' own tolerance
-  CeresCurveFitterOptions alternating;
-  alternating.stop_rounds_at_tolerance = false;
-  alternating.fit.foot_point_rounds = 4;
-  alternating.fit.bend_weight = 0.0;
+  const CeresCurveFitterOptions alternating = AlternatingAllRoundsUnfaired();
   CeresCurveFitterOptions faired = alternating;
   faired.fit.bend_weight = 1e-4;
   CeresCurveFitterOptions guarded = faired;
