@@ -231,6 +231,12 @@ void AddEvaluationRows(std::vector<FitOptionBinding>* t) {
                       "evaluation: station spacing h (mm); 0 = the input's median segment"));
   t->push_back(Double(KEY_FIELD(evaluation.default_spline_spacing_mm), OpenLow(0, kBig),
                       "evaluation: station spacing of a spline path judged alone (mm)"));
+  t->push_back(Double(KEY_FIELD(evaluation.station_chordal_tolerance_mm), Closed(0, kBig),
+                      "evaluation: chordal tolerance eps of curves' stations, steps about "
+                      "sqrt(8 eps / k) on bends (mm); 0 = the input's CAM tolerance"));
+  t->push_back(Bool(KEY_FIELD(evaluation.curvature_stations),
+                    "evaluation: curves' stations follow their curvature (false: equal steps "
+                    "of h)"));
   t->push_back(Double(KEY_FIELD(evaluation.long_segment_factor), Open(1, kBig),
                       "evaluation: segments longer than this many spacings get stations"));
   t->push_back(Double(KEY_FIELD(evaluation.knot_curvature_jump_per_mm), Closed(0, kBig),
@@ -315,6 +321,14 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
   t->push_back(Bool(KEY_FIELD(span.reject_backtracking),
                     "span method: reject a span fit that runs backwards against its polyline "
                     "inside the band"));
+  t->push_back(Bool(KEY_FIELD(span.tangent_to_polyline),
+                    "span method: a half fitted beside a half kept as G1 is re-fitted to meet "
+                    "it tangent, or kept as G1 too"));
+  t->push_back(Bool(KEY_FIELD(span.kinked_joint_to_g1),
+                    "span method: a cubic that cannot meet its G1 neighbour tangent is kept as "
+                    "G1 too (false: kept kinked, counted)"));
+  t->push_back(Double(KEY_FIELD(span.polyline_joint_angle_rad), Closed(0, 3.2),
+                      "span method: kink (rad) up to which a cubic-G1 joint counts as tangent"));
   t->push_back(Double(KEY_FIELD(span.max_curvature_ratio), Closed(1e-3, 1e6),
                       "span method: reject a span fit sharper than this x its points' curvature "
                       "(plus the band's own 8 d / h^2)"));

@@ -2,9 +2,12 @@
 // G2 blending across every soft break of one hard-break span (paper 3.4):
 // each joint between two fitted cubic pieces is replaced by a blending cubic
 // (solvers/blend_joint.h) and the neighbours are trimmed to it. Joints next to
-// a polyline piece, and joints whose blend fails, stay as they are (the
-// neighbours share the soft-break tangent, so the joint is still G1); they
-// are counted and noted, never hidden.
+// a polyline piece, and joints whose blend fails, stay as they are; they are
+// counted and noted, never hidden. A failed blend leaves two cubics sharing
+// the soft-break tangent (a G1 joint). Next to a polyline the span method
+// has already made the cubic leave along the polyline's move
+// (span.tangent_to_polyline, a G1 joint); the paper method has not, and its
+// joint there is a kink.
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -103,6 +103,10 @@ bool SpanMethodOptions::IsValid(std::string* why) const {
     }
     return false;
   }
+  if (!(polyline_joint_angle_rad >= 0.0 && polyline_joint_angle_rad <= 3.2)) {
+    if (why != nullptr) *why = "span.polyline_joint_angle_rad must be in [0, 3.2]";
+    return false;
+  }
   // Messages name the option keys: span.corners.*, span.c2_fit.*.
   if (!corners.IsValid(why)) {
     if (why != nullptr) *why = "span." + *why;

@@ -108,6 +108,21 @@ struct SpanMethodOptions {
   // and forward again, and the machine would re-cut that stretch. Such fits
   // are also where the output turned sharper than the input (stellabee).
   bool reject_backtracking = true;
+  // A half fitted next to a half kept as G1 meets it tangent: it is fitted
+  // again with its end along the G1 half's first move, or kept as G1 too
+  // when that fit fails (span_fit.cc MeetPolylinesTangent). Without it the
+  // joint is a kink between the cut's estimated tangent and that move.
+  bool tangent_to_polyline = true;
+  // A joint whose directions differ by at most this (rad) counts as tangent
+  // already and is not re-fitted. 1e-3 rad: a kink of 0.06 deg.
+  double polyline_joint_angle_rad = 1e-3;
+  // A cubic that cannot be fitted tangent to its G1 neighbour is kept as G1
+  // too (true: no kink left, at the cost of the cubic's compression, and its
+  // other neighbour is then checked in turn) or kept as it was, kinked, and
+  // counted (false). false: at 2 eps on insole (sinumerik) 14 joints are
+  // made tangent and 5 kept kinked, 3.03 moves per block as without the
+  // re-fits, where true leaves none kinked at 2.89 (7 more cubics kept G1).
+  bool kinked_joint_to_g1 = false;
   // Re-fits spent per accepted span fit on removing knots the band does not
   // need (pipeline/band_fit.h RemoveKnotsInsideBand; count, 0 = off; only
   // fitters that fit on given knots, i.e. ceres).

@@ -40,6 +40,9 @@ void WriteStats(const RunFitStats& s, JsonWriter* w) {
   w->Field("band_refinements", s.band_refinements);
   w->Field("span_rejected_curvature", s.span_rejected_curvature);
   w->Field("span_rejected_backtracking", s.span_rejected_backtracking);
+  w->Field("span_joint_refits", s.span_joint_refits);
+  w->Field("span_joint_fallbacks", s.span_joint_fallbacks);
+  w->Field("span_joint_kinks_kept", s.span_joint_kinks_kept);
   w->Field("path_rescues", s.path_rescues);
   w->Field("blend_rejected_path", s.blend_rejected_path);
   w->Field("soft_breaks", s.soft_breaks).Field("blends", s.blends);
@@ -112,9 +115,11 @@ std::string FitSummaryMarkdown(const FitReportInput& r, const PathEvaluation& in
      << r.software_version << "\n\n";
   md << "Both sides are evaluated alike: the paper's finite differences on stations about h = "
      << Number(output.station_spacing_mm) << " mm apart (the input's median segment length; "
-     << "polylines keep their vertices, curves get the equal steps nearest to h), corners = "
-     << "turning angle above "
-     << Number(input.options.corner_angle_rad * 180.0 / M_PI) << " deg or a hard break. "
+     << "polylines keep their vertices, curves get the steps nearest to h, shortened on bends "
+     << "to the chord sqrt(8 eps / k) of the input's CAM tolerance eps = "
+     << Number(output.station_chordal_tolerance_mm) << " mm), corners = "
+     << "turning angle above " << Number(input.options.corner_angle_rad * 180.0 / M_PI)
+     << " deg or a hard break. "
      << "Analytic spline values are a separate row.\n\n";
   md << "| quantity | input | output |\n|---|---|---|\n";
   Row(md, "G1 points / control points", n(t.input_points), n(t.control_points));

@@ -97,6 +97,19 @@ bool WithinBandOfChord(const std::vector<Eigen::Vector3d>& p, std::size_t a, std
   return (p[b] - p[a]).norm() > 0.0;
 }
 
+// Unit direction in which a clamped curve leaves its start (or arrives at
+// its end): along its first (last) control polygon leg of non-zero length;
+// zero when all control points coincide.
+Eigen::Vector3d ClampedEndDirection(const BSplineCurve& c, bool at_end) {
+  const std::vector<Eigen::Vector3d>& q = c.control_points;
+  const std::size_t n = q.size();
+  for (std::size_t k = 1; k < n; ++k) {
+    const Eigen::Vector3d leg = at_end ? q[n - 1] - q[n - 1 - k] : q[k] - q[0];
+    if (leg.norm() > 0.0) return leg.normalized();
+  }
+  return Eigen::Vector3d::Zero();
+}
+
 struct RangeFitter {
   const RunPlan& plan;
   const FitPipelineOptions& options;
@@ -104,6 +117,20 @@ struct RangeFitter {
   double feed = 0.0;
   SpanFitResult* out = nullptr;
   std::size_t span_first = 0, span_last = 0;  // the span's ends (their tangents are optional)
+  // Per piece of out->pieces: the reduced point range and the tangents its
+  // fit was asked for (MeetPolylinesTangent re-fits with them).
+  struct Range {
+    std::size_t a = 0, b = 0;
+    std::optional<Eigen::Vector3d> start_tangent, end_tangent;
+  };
+  std::vector<Range> ranges;
+
+  void Push(FittedPiece piece, std::size_t a, std::size_t b,
+            const std::optional<Eigen::Vector3d>& start_tangent,
+            const std::optional<Eigen::Vector3d>& end_tangent) {
+    out->pieces.push_back(std::move(piece));
+    ranges.push_back({a, b, start_tangent, end_tangent});
+  }
 
   FittedPiece Piece(FittedPiece::Kind kind, BSplineCurve curve, std::size_t a,
                     std::size_t b) const {
@@ -225,9 +252,9 @@ struct RangeFitter {
     if (options.span.straight_lines && depth == 0 && b - a >= 2 &&
         WithinBandOfChord(plan.pre.reduced_points, a, b, options.FitToleranceMm())) {
       ++out->stats.line_subsections;
-      out->pieces.push_back(Piece(
-          FittedPiece::Kind::kLine,
-          PolylineCurve({plan.pre.reduced_points[a], plan.pre.reduced_points[b]}), a, b));
+      Push(Piece(FittedPiece::Kind::kLine,
+                 PolylineCurve({plan.pre.reduced_points[a], plan.pre.reduced_points[b]}), a, b),
+           a, b, std::nullopt, std::nullopt);
       return;
     }
     std::string why = "fewer than 3 points";
@@ -246,7 +273,8 @@ struct RangeFitter {
       }
       if (c) {
         ++out->stats.cubic_subsections;
-        out->pieces.push_back(Piece(FittedPiece::Kind::kSubsection, std::move(*c), a, b));
+        Push(Piece(FittedPiece::Kind::kSubsection, std::move(*c), a, b), a, b, start_tangent,
+             end_tangent);
         return;
       }
       const std::size_t min_points = static_cast<std::size_t>(options.span.min_split_points);
@@ -269,15 +297,88 @@ struct RangeFitter {
         return;
       }
     }
+    PushPolyline(a, b, "span fit " + why);
+  }
+
+  void PushPolyline(std::size_t a, std::size_t b, const std::string& why) {
     ++out->stats.polyline_subsections;
-    const std::vector<Eigen::Vector3d> points(plan.pre.reduced_points.begin() + a,
-                                              plan.pre.reduced_points.begin() + b + 1);
-    FittedPiece p = Piece(FittedPiece::Kind::kPolyline, PolylineCurve(points), a, b);
+    FittedPiece p = Piece(FittedPiece::Kind::kPolyline, PolylinePiece(a, b), a, b);
     if (b - a >= 2) {
       out->notes.push_back("points " + std::to_string(p.first_point) + "-" +
-                           std::to_string(p.last_point) + " kept as G1: span fit " + why);
+                           std::to_string(p.last_point) + " kept as G1: " + why);
     }
-    out->pieces.push_back(std::move(p));
+    Push(std::move(p), a, b, std::nullopt, std::nullopt);
+  }
+
+  BSplineCurve PolylinePiece(std::size_t a, std::size_t b) const {
+    return PolylineCurve(std::vector<Eigen::Vector3d>(plan.pre.reduced_points.begin() + a,
+                                                      plan.pre.reduced_points.begin() + b + 1));
+  }
+
+  // A half fitted beside a half kept as G1 was fitted to the tangent shared
+  // at their cut, estimated from the points, while the G1 half leaves the
+  // cut along its first move: the joint would be a kink. Each such cubic is
+  // fitted again with its end along the G1 move (a G1 joint); one that then
+  // misses the band, or is too sharp, is kept as G1 too, which may expose
+  // its other neighbour in turn. Span ends are corners and stay as they are.
+  void MeetPolylinesTangent() {
+    const std::vector<Eigen::Vector3d>& p = plan.pre.reduced_points;
+    const auto is_polyline = [&](std::size_t i) {
+      return out->pieces[i].kind == FittedPiece::Kind::kPolyline;
+    };
+    bool changed = true;
+    while (changed) {
+      changed = false;
+      for (std::size_t i = 0; i < out->pieces.size(); ++i) {
+        if (out->pieces[i].kind != FittedPiece::Kind::kSubsection) continue;
+        Range r = ranges[i];
+        const BSplineCurve& curve = out->pieces[i].curve;
+        const bool fix_start = i > 0 && is_polyline(i - 1);
+        const bool fix_end = i + 1 < out->pieces.size() && is_polyline(i + 1);
+        if (!fix_start && !fix_end) continue;
+        const double min_cos = std::cos(options.span.polyline_joint_angle_rad);
+        bool kinked = false;
+        if (fix_start) {
+          const Eigen::Vector3d t = (p[r.a] - p[r.a - 1]).normalized();
+          kinked = kinked || ClampedEndDirection(curve, false).dot(t) < min_cos;
+          r.start_tangent = t;
+        }
+        if (fix_end) {
+          const Eigen::Vector3d t = (p[r.b + 1] - p[r.b]).normalized();
+          kinked = kinked || ClampedEndDirection(curve, true).dot(t) < min_cos;
+          r.end_tangent = t;
+        }
+        if (!kinked) continue;
+        std::string why;
+        bool inside_band = false;
+        std::optional<BSplineCurve> c =
+            TryFit(r.a, r.b, r.start_tangent, r.end_tangent, &why, &inside_band);
+        if (c) {
+          ++out->stats.span_joint_refits;
+          out->pieces[i].curve = std::move(*c);
+          ranges[i] = r;
+          continue;
+        }
+        if (!options.span.kinked_joint_to_g1) {
+          ++out->stats.span_joint_kinks_kept;
+          out->notes.push_back("points " + std::to_string(out->pieces[i].first_point) + "-" +
+                               std::to_string(out->pieces[i].last_point) +
+                               " kept kinked at its G1 neighbour: no fit tangent to it (" + why +
+                               ")");
+          continue;
+        }
+        ++out->stats.span_joint_fallbacks;
+        --out->stats.cubic_subsections;
+        ++out->stats.polyline_subsections;
+        out->pieces[i].kind = FittedPiece::Kind::kPolyline;
+        out->pieces[i].curve = PolylinePiece(r.a, r.b);
+        ranges[i] = {r.a, r.b, std::nullopt, std::nullopt};
+        out->notes.push_back("points " + std::to_string(out->pieces[i].first_point) + "-" +
+                             std::to_string(out->pieces[i].last_point) +
+                             " kept as G1: no fit tangent to its G1 neighbour (" + why + ")");
+        changed = true;
+      }
+    }
   }
 };
 
@@ -315,7 +416,7 @@ SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
                            const FitPipelineOptions& options, const CurveFitter& fitter) {
   SpanFitResult out;
   RangeFitter f{plan, options, fitter, span.feed_mm_per_min, &out, span.first_point,
-                span.last_point};
+                span.last_point, {}};
   // One-sided tangents at the span's ends (from its own points only): a
   // free cubic end with nothing to fair it curls within the band.
   std::optional<Eigen::Vector3d> start, end;
@@ -330,6 +431,7 @@ SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
     if (te.squaredNorm() > 0.0) end = te;
   }
   f.FitRange(a, b, start, end, 0);
+  if (options.span.tangent_to_polyline) f.MeetPolylinesTangent();
   return out;
 }
 

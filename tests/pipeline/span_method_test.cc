@@ -429,6 +429,90 @@ TEST(SpanMethod, HalvesTooSharpInsideTheBandAreHalvedDeeperAndMissesAreNot) {
   EXPECT_EQ(g1_moves(tight_deeper), g1_moves(tight_plain));
 }
 
+// The unit direction of a curve at its start (or end), by a chord of 1e-7
+// of its parameter range: independent of its control points.
+Eigen::Vector3d NumericEndDirection(const BSplineCurve& c, bool at_end) {
+  const double u0 = c.StartParameter(), u1 = c.EndParameter(), du = 1e-7 * (u1 - u0);
+  return at_end ? (c.Evaluate(u1) - c.Evaluate(u1 - du)).normalized()
+                : (c.Evaluate(u0 + du) - c.Evaluate(u0)).normalized();
+}
+
+// Insole's run 3 below the file's CAM tolerance: some halves of a span fit
+// and others stay G1. Where a cubic half meets a G1 half inside a span (not
+// at a corner), the cubic is re-fitted to leave along the G1 move: a
+// tangent joint, not the kink between the cut's estimated tangent and that
+// move. A cubic that cannot be re-fitted so is kept kinked and counted, or,
+// with span.kinked_joint_to_g1, kept as G1 too, which leaves no kink at all.
+// Both band directions hold, by independent code, and nothing is lost.
+TEST(SpanMethod, ACubicHalfMeetsAHalfKeptAsG1Tangent) {
+  Program program;
+  const Status read = ReadProgramFile(
+      std::string(TPFIT_DATA_DIR) + "/gcode/gsender_insole_surface_finish.gcode", &program);
+  ASSERT_TRUE(read.ok()) << read.message();
+  const G1Run& run = program.toolpath.runs.at(3);
+  const double tolerance = 0.01;
+  const double tangent = FitPipelineOptions().span.polyline_joint_angle_rad;
+  const auto fit = [&](bool refit, bool to_g1) {
+    FitPipelineOptions o;
+    o.tolerance_mm = tolerance;
+    o.spline_output = true;
+    o.span.tangent_to_polyline = refit;
+    o.span.kinked_joint_to_g1 = to_g1;
+    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+    return FitRun(run, o, *fitter);
+  };
+  // Cubic / G1 joints that are not span ends: how many, how many of them
+  // kinked (by more than `tangent` rad) and the largest kink.
+  struct Joints {
+    std::size_t count = 0, kinked = 0;
+    double worst = 0.0;
+  };
+  const auto joints = [&](const RunFitResult& r) {
+    Joints j;
+    const std::vector<std::size_t>& ends = r.hbp_indices;
+    for (std::size_t i = 0; i + 1 < r.pieces.size(); ++i) {
+      const FittedPiece& a = r.pieces[i];
+      const FittedPiece& b = r.pieces[i + 1];
+      if ((a.curve.degree == 1) == (b.curve.degree == 1)) continue;
+      if (std::find(ends.begin(), ends.end(), a.last_point) != ends.end()) continue;
+      const Eigen::Vector3d ta = NumericEndDirection(a.curve, true);
+      const Eigen::Vector3d tb = NumericEndDirection(b.curve, false);
+      const double kink = std::acos(std::clamp(ta.dot(tb), -1.0, 1.0));
+      ++j.count;
+      if (kink > tangent) ++j.kinked;
+      j.worst = std::max(j.worst, kink);
+    }
+    return j;
+  };
+  // Measured: without the re-fits 4 such joints, all kinked, the worst by
+  // 0.064 rad (3.7 deg); by default 3 re-fitted tangent (1.4e-7 rad) and 1
+  // kept kinked; kept as G1 instead, 3 joints, none kinked.
+  const Joints before = joints(fit(false, false));
+  EXPECT_GE(before.kinked, 1u);
+  EXPECT_GT(before.worst, 0.03);
+  const RunFitResult kept = fit(true, false);
+  const Joints kept_joints = joints(kept);
+  EXPECT_GE(kept.stats.span_joint_refits, 1u);
+  EXPECT_LT(kept_joints.kinked, before.kinked);
+  EXPECT_EQ(kept_joints.kinked, kept.stats.span_joint_kinks_kept);
+  const RunFitResult g1 = fit(true, true);
+  const Joints g1_joints = joints(g1);
+  EXPECT_GE(g1_joints.count, 1u);
+  EXPECT_EQ(g1_joints.kinked, 0u);
+  EXPECT_LE(g1_joints.worst, tangent);
+  EXPECT_EQ(g1.stats.span_joint_kinks_kept, 0u);
+  for (const RunFitResult* r : {&kept, &g1}) {
+    ExpectPiecesInsideBothWays(run, *r, tolerance, 4000);
+    // Nothing lost: the pieces cover the run's points end to end.
+    ASSERT_FALSE(r->pieces.empty());
+    EXPECT_EQ(r->pieces.front().first_point, 0u);
+    EXPECT_EQ(r->pieces.back().last_point, run.points_mm.size() - 1);
+    for (std::size_t i = 0; i + 1 < r->pieces.size(); ++i) {
+      EXPECT_EQ(r->pieces[i].last_point, r->pieces[i + 1].first_point);
+    }
+  }
+}
+
 // The butterfly (2,574 CAM chords at 0.01 mm, spline output): the
 // tangent-distance refits judge each knot vector nearer its foot-point
 // optimum, so the knot search keeps fewer control points than with
