@@ -35,6 +35,9 @@ bool EvaluationOptions::IsValid(std::string* why) const {
     return Fail(why, "dkds_sign_epsilon_per_mm2 must be >= 0");
   }
   if (!NonNegativeFinite(station_spacing_mm)) return Fail(why, "station_spacing_mm must be >= 0");
+  if (!NonNegativeFinite(station_chordal_tolerance_mm)) {
+    return Fail(why, "station_chordal_tolerance_mm must be >= 0");
+  }
   if (!PositiveFinite(default_spline_spacing_mm)) {
     return Fail(why, "default_spline_spacing_mm must be > 0");
   }

@@ -54,6 +54,17 @@ struct EvaluationOptions {
   // records the value used).
   double station_spacing_mm = 0.0;
   double default_spline_spacing_mm = 0.1;
+  // Curves' stations also follow their curvature (station_sampling.h): a
+  // step of about sqrt(8 eps / k) where that is shorter than h, the chord a
+  // CAM system with chordal tolerance eps gives a bend of curvature k, so a
+  // tight bend the G01 input resolved with short chords is seen as finely
+  // on the curve that replaces it (mm, >= 0). 0 derives it: for a G01 path
+  // its own CAM chordal tolerance (tolerance_estimate.h); a before/after
+  // comparison passes the input's to the output; a spline path evaluated
+  // alone has none (equal steps of h). Without it (curvature_stations
+  // false) every curve gets equal steps of h, the rule until 2026-12-22.
+  double station_chordal_tolerance_mm = 0.0;
+  bool curvature_stations = true;
   // A polyline segment longer than this many spacings gets new points
   // (the paper: "for long-length line segment ... add new points").
   double long_segment_factor = 4.0;

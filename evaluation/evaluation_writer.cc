@@ -58,6 +58,8 @@ void WriteOptions(const EvaluationOptions& o, JsonWriter* w) {
       .Field("dkds_sign_epsilon_per_mm2", o.dkds_sign_epsilon_per_mm2)
       .Field("station_spacing_mm", o.station_spacing_mm)
       .Field("default_spline_spacing_mm", o.default_spline_spacing_mm)
+      .Field("station_chordal_tolerance_mm", o.station_chordal_tolerance_mm)
+      .Field("curvature_stations", o.curvature_stations)
       .Field("long_segment_factor", o.long_segment_factor)
       .Field("knot_curvature_jump_per_mm", o.knot_curvature_jump_per_mm)
       .EndObject();
@@ -99,7 +101,8 @@ std::string EvaluationSummaryJson(const PathEvaluation& e) {
       .Field("source", e.source_name)
       .Field("path_kind", e.kind == PathEvaluation::Kind::kPolyline ? "g01" : "spline")
       .Field("estimator", "finite differences on stations")
-      .Field("station_spacing_mm", e.station_spacing_mm);
+      .Field("station_spacing_mm", e.station_spacing_mm)
+      .Field("station_chordal_tolerance_mm", e.station_chordal_tolerance_mm);
   w.Key("options");
   WriteOptions(e.options, &w);
   w.Key("machine_limits");

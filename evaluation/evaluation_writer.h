@@ -1,7 +1,8 @@
 #pragma once
 // Writes a PathEvaluation as DIR/summary.json and DIR/points.csv (atomic
 // files). The formats are documented in evaluation/README.md; the summary
-// carries "schema": "tpfit.eval.summary" and "schema_version": 2.
+// carries "schema": "tpfit.eval.summary" and "schema_version": 3
+// (3: curves' stations follow their curvature, station_sampling.h).
 
 #include <string>
 
@@ -11,7 +12,7 @@
 namespace tpfit {
 
 constexpr const char* kEvalSummarySchema = "tpfit.eval.summary";
-constexpr int kEvalSummarySchemaVersion = 2;
+constexpr int kEvalSummarySchemaVersion = 3;
 
 // The summary document (JSON text).
 std::string EvaluationSummaryJson(const PathEvaluation& evaluation);

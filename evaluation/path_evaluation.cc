@@ -9,6 +9,7 @@
 #include "base/parallel_for.h"
 #include "evaluation/polyline_differentials.h"
 #include "evaluation/station_sampling.h"
+#include "evaluation/tolerance_estimate.h"
 #include "geometry/polyline.h"
 
 namespace tpfit {
@@ -55,9 +56,12 @@ class ProgressCounter {
   std::mutex mutex_;
 };
 
-StationRule RuleOf(const EvaluationOptions& options, double spacing_mm) {
+StationRule RuleOf(const EvaluationOptions& options, double spacing_mm,
+                   double chordal_tolerance_mm) {
   StationRule rule;
   rule.spacing_mm = spacing_mm;
+  rule.chordal_tolerance_mm = chordal_tolerance_mm;
+  rule.corner_angle_rad = options.corner_angle_rad;
   rule.long_segment_factor = options.long_segment_factor;
   rule.merge_distance_mm = options.merge_distance_mm;
   return rule;
@@ -156,7 +160,14 @@ PathEvaluation EvaluateToolPath(const ToolPath& path, const EvaluationOptions& o
     out.station_spacing_mm = median > 0.0 ? std::max(median, 2.0 * options.merge_distance_mm)
                                           : options.default_spline_spacing_mm;
   }
-  const StationRule rule = RuleOf(options, out.station_spacing_mm);
+  if (options.curvature_stations) {
+    out.station_chordal_tolerance_mm = options.station_chordal_tolerance_mm > 0.0
+                                           ? options.station_chordal_tolerance_mm
+                                           : EstimateToleranceFromG01(path).estimated_tolerance_mm;
+  }
+  // A polyline's stations are its vertices: eps only matters for curves.
+  const StationRule rule =
+      RuleOf(options, out.station_spacing_mm, out.station_chordal_tolerance_mm);
   out.runs.resize(path.runs.size());
   ProgressCounter counter(progress, path.runs.size());
   ParallelFor(path.runs.size(), options.threads, [&](std::size_t r) {
@@ -201,7 +212,11 @@ PathEvaluation EvaluateSplinePath(const std::vector<SplinePiece>& pieces,
   out.limits = limits;
   out.station_spacing_mm = options.station_spacing_mm > 0.0 ? options.station_spacing_mm
                                                              : options.default_spline_spacing_mm;
-  const StationRule rule = RuleOf(options, out.station_spacing_mm);
+  if (options.curvature_stations) {
+    out.station_chordal_tolerance_mm = options.station_chordal_tolerance_mm;
+  }
+  const StationRule rule =
+      RuleOf(options, out.station_spacing_mm, out.station_chordal_tolerance_mm);
   Box box;  // of the stations, filled below
   for (const SplinePiece& piece : pieces) {
     std::string why;

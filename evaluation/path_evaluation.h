@@ -47,6 +47,9 @@ struct PathEvaluation {
   double bounding_box_diagonal_mm = 0.0;
   InflexionThresholds thresholds;  // as derived for this path
   double station_spacing_mm = 0.0;  // h used (options.station_spacing_mm or derived)
+  // eps of the curves' stations (options.station_chordal_tolerance_mm or
+  // derived; 0: equal steps of h).
+  double station_chordal_tolerance_mm = 0.0;
   std::vector<EvaluatedRun> runs;
   PathMetrics total;
   PathMetrics analytic_total;  // splines only

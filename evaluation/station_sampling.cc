@@ -2,6 +2,7 @@
 
 #include <glog/logging.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -21,6 +22,7 @@ void CheckRule(const StationRule& rule) {
   CHECK_GT(rule.spacing_mm, 0.0);
   CHECK_GT(rule.long_segment_factor, 1.0);
   CHECK_GT(rule.merge_distance_mm, 0.0);
+  CHECK_GE(rule.chordal_tolerance_mm, 0.0);
 }
 
 void Add(const Eigen::Vector3d& p, std::size_t source, double u, Stations* out) {
@@ -54,56 +56,110 @@ void AddPolyline(const Polyline& vertices, const std::vector<double>& u, std::si
   }
 }
 
-// Arc-length table of a curve: per knot span, uniform parameter steps, as
-// many as kTableRefinement per h of the span's control polygon (which is at
-// least as long as the span); s is the chord sum, which at that density is
-// the arc length to a relative (h / 8)^2 k^2 / 24.
-void ArcLengthTable(const BSplineCurve& curve, double spacing_mm, std::vector<double>* u,
-                    std::vector<double>* s) {
+// Curvature of a curve at u (0 where its first derivative vanishes);
+// `point`, if given, gets C(u) from the same evaluation.
+double CurvatureAt(const BSplineCurve& curve, double u, Eigen::Vector3d* point = nullptr) {
+  Eigen::Vector3d d[3];
+  curve.EvaluateDerivatives(u, 2, d);
+  if (point != nullptr) *point = d[0];
+  const double speed = d[1].norm();
+  return speed > 0.0 ? d[1].cross(d[2]).norm() / (speed * speed * speed) : 0.0;
+}
+
+// Unit direction of a curve at its start or end (by its first derivative;
+// zero where that vanishes).
+Eigen::Vector3d EndDirection(const BSplineCurve& curve, bool at_end) {
+  Eigen::Vector3d d[2];
+  curve.EvaluateDerivatives(at_end ? curve.EndParameter() : curve.StartParameter(), 1, d);
+  return d[1].norm() > 0.0 ? Eigen::Vector3d(d[1].normalized()) : Eigen::Vector3d::Zero();
+}
+
+// Station density (stations per mm) a curve of curvature k calls for: 1/h,
+// or a CAM system's chord sqrt(8 eps / k) where that is shorter.
+double Density(double k, const StationRule& rule) {
+  const double uniform = 1.0 / rule.spacing_mm;
+  if (!(rule.chordal_tolerance_mm > 0.0)) return uniform;
+  // Never denser than two stations per merge distance, which would merge.
+  const double densest = 0.5 / rule.merge_distance_mm;
+  return std::max(uniform, std::min(densest, std::sqrt(k / (8.0 * rule.chordal_tolerance_mm))));
+}
+
+// Measure table of a curve: per knot span, uniform parameter steps, as many
+// as kTableRefinement per station step over the span's control polygon
+// (which is at least as long as the span), the step being h or shorter by
+// the span's sampled curvature; m accumulates chord length x station
+// density (the chord sum is the arc length to a relative
+// (step / 8)^2 k^2 / 24).
+void MeasureTable(const BSplineCurve& curve, const StationRule& rule, bool start_corner,
+                  bool end_corner, std::vector<double>* u, std::vector<double>* m) {
+  constexpr int kCurvatureProbes = 5;
   const std::vector<double> breaks = curve.Breakpoints();
   u->assign(1, breaks.front());
-  s->assign(1, 0.0);
+  m->assign(1, 0.0);
   Eigen::Vector3d last = curve.Evaluate(breaks.front());
+  const Eigen::Vector3d first_point = last;
+  const Eigen::Vector3d last_point = curve.Evaluate(breaks.back());
+  // Within h of a corner join the steps stay h (see the header).
+  const auto near_corner = [&](const Eigen::Vector3d& x) {
+    return (start_corner && (x - first_point).norm() < rule.spacing_mm) ||
+           (end_corner && (x - last_point).norm() < rule.spacing_mm);
+  };
   for (std::size_t j = 0; j + 1 < breaks.size(); ++j) {
     const int span = FindSpan(curve.knots, curve.degree, 0.5 * (breaks[j] + breaks[j + 1]));
     double polygon_mm = 0.0;
     for (int i = span - curve.degree + 1; i <= span; ++i) {
       polygon_mm += (curve.control_points[i] - curve.control_points[i - 1]).norm();
     }
-    const int steps = std::max(2, static_cast<int>(std::ceil(kTableRefinement * polygon_mm / spacing_mm)));
+    double density = 1.0 / rule.spacing_mm;
+    if (rule.chordal_tolerance_mm > 0.0) {
+      for (int k = 0; k <= kCurvatureProbes; ++k) {
+        const double t = breaks[j] + (breaks[j + 1] - breaks[j]) * k / kCurvatureProbes;
+        density = std::max(density, Density(CurvatureAt(curve, t), rule));
+      }
+    }
+    const int steps =
+        std::max(2, static_cast<int>(std::ceil(kTableRefinement * polygon_mm * density)));
     for (int k = 1; k <= steps; ++k) {
+      const double t0 = breaks[j] + (breaks[j + 1] - breaks[j]) * (k - 1) / steps;
       const double t = k == steps ? breaks[j + 1] : breaks[j] + (breaks[j + 1] - breaks[j]) * k / steps;
       const Eigen::Vector3d p = curve.Evaluate(t);
+      double weight = 1.0 / rule.spacing_mm;
+      if (rule.chordal_tolerance_mm > 0.0) {  // one evaluation gives the place and k
+        Eigen::Vector3d at_mid;
+        const double k_mid = CurvatureAt(curve, 0.5 * (t0 + t), &at_mid);
+        if (!near_corner(at_mid)) weight = Density(k_mid, rule);
+      }
       u->push_back(t);
-      s->push_back(s->back() + (p - last).norm());
+      m->push_back(m->back() + (p - last).norm() * weight);
       last = p;
     }
   }
 }
 
-// Equal arc-length steps along a curve of degree >= 2, as many as make them
-// nearest to h (round, not ceil: ceil(L/h) steps are shorter than h by up to
-// half, so a spline output had more stations per mm than the G01 input it
-// replaced, and a corner between pieces, whose finite-difference curvature
-// is 2 sin(phi) over the chord of its neighbours, read up to twice the
-// input's at the same corner).
-void AddCurve(const BSplineCurve& curve, std::size_t source, bool skip_first,
-              const StationRule& rule, Stations* out) {
-  std::vector<double> table_u, table_s;
-  ArcLengthTable(curve, rule.spacing_mm, &table_u, &table_s);
-  const double length = table_s.back();
-  const int steps = std::max(1, static_cast<int>(std::lround(length / rule.spacing_mm)));
+// Steps along a curve of degree >= 2 equally spaced in the measure (equal
+// arc-length steps when no chordal tolerance is given), as many as make them
+// nearest to the rule's resolution (round, not ceil: ceil(L/h) steps are
+// shorter than h by up to half, so a spline output had more stations per mm
+// than the G01 input it replaced, and a corner between pieces, whose
+// finite-difference curvature is 2 sin(phi) over the chord of its
+// neighbours, read up to twice the input's at the same corner).
+void AddCurve(const BSplineCurve& curve, std::size_t source, bool skip_first, bool start_corner,
+              bool end_corner, const StationRule& rule, Stations* out) {
+  std::vector<double> table_u, table_m;
+  MeasureTable(curve, rule, start_corner, end_corner, &table_u, &table_m);
+  const double measure = table_m.back();
+  const int steps = std::max(1, static_cast<int>(std::lround(measure)));
   std::size_t i = 0;
   for (int k = skip_first ? 1 : 0; k <= steps; ++k) {
     double u = curve.EndParameter();
     if (k < steps) {
-      const double s = length * k / steps;
-      while (i + 1 < table_s.size() && table_s[i] < s) ++i;  // targets ascend
+      const double target = measure * k / steps;
+      while (i + 1 < table_m.size() && table_m[i] < target) ++i;  // targets ascend
       if (i == 0) {
         u = table_u.front();
       } else {
-        const double ds = table_s[i] - table_s[i - 1];
-        const double t = ds > 0.0 ? (s - table_s[i - 1]) / ds : 0.0;
+        const double dm = table_m[i] - table_m[i - 1];
+        const double t = dm > 0.0 ? (target - table_m[i - 1]) / dm : 0.0;
         u = table_u[i - 1] + t * (table_u[i] - table_u[i - 1]);
       }
     }
@@ -141,6 +197,14 @@ Stations PolylineStations(const Polyline& points, const StationRule& rule) {
 Stations CurveStations(const std::vector<BSplineCurve>& curves, const StationRule& rule) {
   CheckRule(rule);
   Stations raw;
+  // corner[c]: the join between curves c - 1 and c turns by more than the
+  // corner angle.
+  std::vector<bool> corner(curves.size() + 1, false);
+  for (std::size_t c = 1; c < curves.size(); ++c) {
+    const Eigen::Vector3d in = EndDirection(curves[c - 1], true);
+    const Eigen::Vector3d out = EndDirection(curves[c], false);
+    corner[c] = in.dot(out) < std::cos(rule.corner_angle_rad);
+  }
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const BSplineCurve& curve = curves[c];
     const bool skip_first = !raw.points_mm.empty();
@@ -152,7 +216,7 @@ Stations CurveStations(const std::vector<BSplineCurve>& curves, const StationRul
       AddPolyline(curve.control_points, u, c, /*sources_are_vertices=*/false, skip_first, rule,
                   &raw, nullptr);
     } else {
-      AddCurve(curve, c, skip_first, rule, &raw);
+      AddCurve(curve, c, skip_first, corner[c], corner[c + 1], rule, &raw);
     }
   }
   return Merge(raw, rule);

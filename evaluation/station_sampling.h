@@ -13,6 +13,18 @@
 // - A curve of degree >= 2 gets round(L / h) (at least 1) equal arc-length
 //   steps, the count nearest to the input's resolution; both ends are
 //   stations, so a joint between pieces is a station like any other.
+//   With a chordal tolerance eps > 0 the steps follow the curve's curvature
+//   k as a CAM system with that chordal tolerance places its points: a step
+//   is about min(h, sqrt(8 eps / k)), so that where the G01 input had short
+//   chords on a tight bend the curve replacing it is not seen through
+//   stations h apart (round(M) steps equally spaced in the measure
+//   M = integral of max(1/h, sqrt(k / (8 eps))) ds). Not within h of a join
+//   that is a corner (directions turning by more than corner_angle_rad):
+//   a corner station's finite-difference curvature is 2 sin(phi) over its
+//   neighbours' chord, so neighbours pulled closer by the bend into the
+//   corner would read the same corner sharper than the input's (mb31 at
+//   0.01 mm: 13.7 -> 31.5 /mm at a raster turnaround, neighbours 0.06 mm
+//   away).
 // - A join between consecutive pieces appears once. Stations closer than the
 //   merge distance are then merged (ReducePoints), as the paper reduces points
 //   before any finite difference.
@@ -29,6 +41,8 @@ struct StationRule {
   double spacing_mm = 0.1;           // h, > 0
   double long_segment_factor = 4.0;  // > 1: a polyline segment above factor * h is split
   double merge_distance_mm = 1e-3;   // > 0: closer stations are merged
+  double chordal_tolerance_mm = 0.0;             // >= 0: curves' steps by curvature; 0: equal steps
+  double corner_angle_rad = 0.5235987755982988;  // a join turning more is a corner (30 deg)
 };
 
 struct Stations {

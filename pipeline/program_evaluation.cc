@@ -77,6 +77,7 @@ ProgramEvaluation EvaluateFittedProgram(const ToolPath& toolpath, const ToolPath
   out.before = EvaluateToolPath(toolpath, eval_options, options.machine, &input_corners);
   EvaluationOptions output_options = eval_options;
   output_options.station_spacing_mm = out.before.station_spacing_mm;
+  output_options.station_chordal_tolerance_mm = out.before.station_chordal_tolerance_mm;
   out.after = EvaluateSplinePath(pieces, output_options, options.machine, toolpath.source_name,
                                  nullptr, &output_corners);
   return out;

@@ -37,6 +37,9 @@ void AccumulateStats(const RunFitStats& s, RunFitStats* total) {
   total->band_refinements += s.band_refinements;
   total->span_rejected_curvature += s.span_rejected_curvature;
   total->span_rejected_backtracking += s.span_rejected_backtracking;
+  total->span_joint_refits += s.span_joint_refits;
+  total->span_joint_fallbacks += s.span_joint_fallbacks;
+  total->span_joint_kinks_kept += s.span_joint_kinks_kept;
   total->path_rescues += s.path_rescues;
   total->blend_rejected_path += s.blend_rejected_path;
   total->soft_breaks += s.soft_breaks;

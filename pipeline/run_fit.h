@@ -51,6 +51,12 @@ struct RunFitStats {
   std::size_t direct_rejected_path = 0;
   std::size_t span_rejected_curvature = 0;  // span fits sharper than their points
   std::size_t span_rejected_backtracking = 0;  // span fits running back inside the band
+  // Span method, span.tangent_to_polyline: cubics re-fitted to meet a G1
+  // neighbour tangent; cubics whose re-fit failed, kept as G1 too
+  // (span.kinked_joint_to_g1) or kept kinked.
+  std::size_t span_joint_refits = 0;
+  std::size_t span_joint_fallbacks = 0;
+  std::size_t span_joint_kinks_kept = 0;
   std::size_t path_rescues = 0;  // span fits off the band between points, inside with more knots
   std::size_t band_refinements = 0;  // re-fits with samples added where a curve left the band
   std::size_t knots_removed = 0;     // span method: interior knots the band did not need

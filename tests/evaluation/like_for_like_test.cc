@@ -234,5 +234,140 @@ TEST(StationSampling, ACurveGetsTheStepCountNearestToItsLengthOverH) {
   EXPECT_EQ(one.points_mm.size(), 2u);
 }
 
+// With a chordal tolerance eps the steps on a circle of radius R are the
+// chord a CAM system would use, sqrt(8 eps R), where that is shorter than h,
+// and h where it is not.
+TEST(StationSampling, ACurvesStepsShortenToTheChordOfTheChordalTolerance) {
+  const BSplineCurve circle = BezierCircle(kRadius, 64);
+  StationRule rule;
+  rule.spacing_mm = 1.0;
+  rule.chordal_tolerance_mm = 0.001;
+  const double chord = std::sqrt(8.0 * rule.chordal_tolerance_mm * kRadius);  // 0.2 mm
+  const auto gaps_within = [](const Stations& st, double lo, double hi) {
+    for (std::size_t i = 1; i < st.points_mm.size(); ++i) {
+      const double gap = (st.points_mm[i] - st.points_mm[i - 1]).norm();
+      if (gap < lo || gap > hi) return false;
+    }
+    return st.points_mm.size() > 2;
+  };
+  EXPECT_TRUE(gaps_within(CurveStations({circle}, rule), 0.97 * chord, 1.01 * chord));
+  rule.chordal_tolerance_mm = 0.1;  // sqrt(8 eps R) = 2 mm > h
+  EXPECT_TRUE(gaps_within(CurveStations({circle}, rule), 0.95, 1.05));
+  rule.chordal_tolerance_mm = 0.0;
+  EXPECT_TRUE(gaps_within(CurveStations({circle}, rule), 0.95, 1.05));
+}
+
+// Next to a corner between pieces the steps are not shortened: the corner
+// station's curvature is 2 sin(phi) over its neighbours' chord, and a bend
+// into the corner would pull them in and read the corner sharper than the
+// input does. A cubic that bends tightly into its end meets a straight leg
+// at a 90 degree corner.
+TEST(StationSampling, StepsNextToACornerJoinAreNotShortened) {
+  const Eigen::Vector3d joint(1.0, 0.02, 0.0);
+  const BSplineCurve bend = BSplineFromControlPoints(
+      {Eigen::Vector3d::Zero(), {0.6, 0, 0}, {0.98, 0, 0}, joint}, /*degree=*/3);
+  const Eigen::Vector3d away = Eigen::Vector3d(-1, 1, 0).normalized();  // 90 deg from (1, 1)
+  const BSplineCurve leg =
+      BSplineFromControlPoints({joint, joint + away / 3, joint + 2 * away / 3, joint + away}, 3);
+  StationRule rule;
+  rule.spacing_mm = 0.25;
+  rule.chordal_tolerance_mm = 0.001;
+  // Distance from the joint to the station before it.
+  const auto gap_before_joint = [&](const StationRule& r) {
+    const Stations st = CurveStations({bend, leg}, r);
+    for (std::size_t i = 1; i < st.points_mm.size(); ++i) {
+      if ((st.points_mm[i] - joint).norm() < 1e-9) return (st.points_mm[i - 1] - joint).norm();
+    }
+    return -1.0;
+  };
+  EXPECT_GT(gap_before_joint(rule), 0.5 * rule.spacing_mm);
+  StationRule no_corners = rule;
+  no_corners.corner_angle_rad = M_PI;  // no join counts as a corner
+  const double pulled_in = gap_before_joint(no_corners);
+  EXPECT_GT(pulled_in, 0.0);
+  EXPECT_LT(pulled_in, 0.25 * rule.spacing_mm);
+}
+
+// A half ellipse, semi-axes 10 and 1 mm, as a cubic on dense control points:
+// its curvature runs from about 0.01 /mm at its ends to 10 /mm at the tip
+// (10, 0, 0) half way.
+BSplineCurve HalfEllipse() {
+  std::vector<Eigen::Vector3d> q;
+  for (int i = 0; i <= 600; ++i) {
+    const double t = M_PI * (i / 600.0 - 0.5);
+    q.emplace_back(10.0 * std::cos(t), 1.0 * std::sin(t), 0.0);
+  }
+  return BSplineFromControlPoints(q, /*degree=*/3);
+}
+
+// The G01 chords a CAM system gives `curve` at chordal tolerance `eps`:
+// from each point the farthest dense sample whose chord stays within eps of
+// every sample in between.
+Polyline CamChords(const BSplineCurve& curve, double eps) {
+  constexpr int kDense = 200000;
+  Polyline dense;
+  for (int i = 0; i <= kDense; ++i) {
+    dense.push_back(curve.Evaluate(curve.StartParameter() +
+                                   (curve.EndParameter() - curve.StartParameter()) * i / kDense));
+  }
+  Polyline chords{dense.front()};
+  std::size_t from = 0;
+  while (from < dense.size() - 1) {
+    std::size_t to = from + 1;
+    for (std::size_t next = to + 1; next < dense.size(); next += 16) {
+      const Eigen::Vector3d d = (dense[next] - dense[from]).normalized();
+      bool inside = true;
+      for (std::size_t k = from + 1; k < next && inside; ++k) {
+        const Eigen::Vector3d v = dense[k] - dense[from];
+        inside = (v - v.dot(d) * d).norm() <= eps;
+      }
+      if (!inside) break;
+      to = next;
+    }
+    chords.push_back(dense[to]);
+    from = to;
+  }
+  return chords;
+}
+
+// A curve whose curvature varies a thousandfold, seen against the CAM chords
+// that resolve it: chords are short on the tight bend and long on the
+// flanks, and h, their median, is long. Stations h apart along the curve
+// would turn by k h = 5 rad a step at the tip and report corners the path
+// does not have, and a curvature far below the tip's; stations following the
+// curvature with the chords' own eps see the curve as its chords do.
+TEST(LikeForLike, ACurveIsSeenAsFinelyOnItsTightBendAsItsCamChords) {
+  const BSplineCurve curve = HalfEllipse();
+  const double eps = 0.001;
+  const Polyline chords = CamChords(curve, eps);
+  const PathEvaluation input =
+      EvaluateToolPath(PathOf(chords), EvaluationOptions(), MachineLimits());
+  const double h = input.station_spacing_mm;
+  ASSERT_GT(h, 0.25);  // 0.30 mm measured, 54 chords
+  // The estimate reads the chords' sagitta back (a percentile of vertex
+  // estimates: 0.00128 mm measured).
+  EXPECT_NEAR(input.station_chordal_tolerance_mm / eps, 1.0, 0.5);
+  EvaluationOptions alike = WithSpacing(h);
+  alike.station_chordal_tolerance_mm = input.station_chordal_tolerance_mm;
+  const PathEvaluation output = EvaluateSplinePath({{curve, 1200.0, 0}}, alike, MachineLimits());
+  EvaluationOptions equal_steps = alike;
+  equal_steps.curvature_stations = false;
+  const PathEvaluation uniform =
+      EvaluateSplinePath({{curve, 1200.0, 0}}, equal_steps, MachineLimits());
+  const double k_max = output.analytic_total.max_curvature_per_mm;
+  ASSERT_GT(k_max, 8.0);  // 8.5 /mm: the dense polygon rounds the tip a little
+  // Measured: max station curvature 9.77 (chords), 9.39 (curvature-following
+  // stations), 4.99 /mm (equal steps) against the analytic 9.63; corners
+  // 0 / 0 / 1; C2 breaks 0 / 0 / 1.
+  EXPECT_EQ(input.total.num_corners, 0u);
+  EXPECT_EQ(output.total.num_corners, 0u);
+  EXPECT_GE(uniform.total.num_corners, 1u);
+  EXPECT_NEAR(input.total.max_curvature_per_mm / k_max, 1.0, 0.05);
+  EXPECT_NEAR(output.total.max_curvature_per_mm / k_max, 1.0, 0.05);
+  EXPECT_LT(uniform.total.max_curvature_per_mm, 0.6 * k_max);
+  EXPECT_LE(output.total.num_c2_discontinuities, input.total.num_c2_discontinuities);
+  EXPECT_GT(uniform.total.num_c2_discontinuities, input.total.num_c2_discontinuities);
+}
+
 }  // namespace
 }  // namespace tpfit
