@@ -26,6 +26,14 @@ struct EvaluationOptions {
   // mean: keeps round-off on exact circles and lines, and the tiny curvature
   // ripple of good splines, from firing the purely relative rule.
   double c2_min_dkds_per_mm2 = 1e-4;
+  // The rule's candidate bar F_i > mean |F| is the run's own mean (the
+  // paper). In a before/after comparison (tpfit fit) a smoother output has a
+  // lower mean, and bumps the input's bar passes over count as breaks, also
+  // on moves the output keeps unchanged. True: the output is judged against
+  // the input run's bar (the same detector, the same bar, on both sides);
+  // the count against its own is reported beside it. False: each side
+  // against its own, the rule until 2026-12-24.
+  bool c2_bar_from_input = true;
 
   // A point whose curvature is below this (1/mm) has no defined normal or
   // binormal: it never starts or ends a mathematical inflexion by itself.

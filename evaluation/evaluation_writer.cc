@@ -25,6 +25,7 @@ void WriteMetrics(const PathMetrics& m, JsonWriter* w) {
       .Field("num_corners", m.num_corners)
       .Field("num_hard_breaks", m.num_hard_breaks)
       .Field("num_c2_discontinuities", m.num_c2_discontinuities)
+      .Field("num_c2_discontinuities_own_bar", m.num_c2_discontinuities_own_bar)
       .Field("num_inflexions_math", m.num_inflexions_math)
       .Field("num_inflexions_engineering", m.num_inflexions_engineering)
       .Field("num_knot_c2_breaks", m.num_knot_c2_breaks)
@@ -60,6 +61,7 @@ void WriteOptions(const EvaluationOptions& o, JsonWriter* w) {
       .Field("default_spline_spacing_mm", o.default_spline_spacing_mm)
       .Field("station_chordal_tolerance_mm", o.station_chordal_tolerance_mm)
       .Field("curvature_stations", o.curvature_stations)
+      .Field("c2_bar_from_input", o.c2_bar_from_input)
       .Field("long_segment_factor", o.long_segment_factor)
       .Field("knot_curvature_jump_per_mm", o.knot_curvature_jump_per_mm)
       .EndObject();
@@ -123,6 +125,7 @@ std::string EvaluationSummaryJson(const PathEvaluation& e) {
   for (const EvaluatedRun& r : e.runs) {
     w.BeginObject().Field("run", r.run_index);
     WriteMetrics(r.metrics, &w);
+    w.Field("c2_candidate_bar_per_mm2", r.c2_candidate_bar_per_mm2);
     if (spline) {
       w.Key("analytic");
       WriteAnalyticMetrics(r.analytic_metrics, &w);

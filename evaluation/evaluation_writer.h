@@ -1,8 +1,10 @@
 #pragma once
 // Writes a PathEvaluation as DIR/summary.json and DIR/points.csv (atomic
 // files). The formats are documented in evaluation/README.md; the summary
-// carries "schema": "tpfit.eval.summary" and "schema_version": 3
-// (3: curves' stations follow their curvature, station_sampling.h).
+// carries "schema": "tpfit.eval.summary" and "schema_version": 4
+// (3: curves' stations follow their curvature, station_sampling.h; 4: the
+// output of a before/after comparison is judged by the input's C2 bar,
+// num_c2_discontinuities_own_bar).
 
 #include <string>
 
@@ -12,7 +14,7 @@
 namespace tpfit {
 
 constexpr const char* kEvalSummarySchema = "tpfit.eval.summary";
-constexpr int kEvalSummarySchemaVersion = 3;
+constexpr int kEvalSummarySchemaVersion = 4;
 
 // The summary document (JSON text).
 std::string EvaluationSummaryJson(const PathEvaluation& evaluation);

@@ -24,9 +24,7 @@ std::vector<std::size_t> FindCornersByTurningAngle(const std::vector<Eigen::Vect
   return corners;
 }
 
-std::vector<std::size_t> FindC2Discontinuities(const std::vector<double>& dkds_per_mm2,
-                                               const EvaluationOptions& options) {
-  const std::size_t n = dkds_per_mm2.size();
+double C2CandidateBar(const std::vector<double>& dkds_per_mm2) {
   double sum = 0.0;
   std::size_t count = 0;
   for (double f : dkds_per_mm2) {
@@ -35,13 +33,25 @@ std::vector<std::size_t> FindC2Discontinuities(const std::vector<double>& dkds_p
       ++count;
     }
   }
+  return count > 0 ? sum / static_cast<double>(count) : 0.0;
+}
+
+std::vector<std::size_t> FindC2Discontinuities(const std::vector<double>& dkds_per_mm2,
+                                               const EvaluationOptions& options) {
+  return FindC2DiscontinuitiesAbove(dkds_per_mm2, options, C2CandidateBar(dkds_per_mm2));
+}
+
+std::vector<std::size_t> FindC2DiscontinuitiesAbove(const std::vector<double>& dkds_per_mm2,
+                                                    const EvaluationOptions& options,
+                                                    double candidate_bar_per_mm2) {
+  const std::size_t n = dkds_per_mm2.size();
   std::vector<std::size_t> found;
-  if (count == 0) return found;
-  const double global_mean = sum / static_cast<double>(count);
   const std::size_t h = static_cast<std::size_t>(options.c2_half_window_points);
   for (std::size_t i = 0; i < n; ++i) {
     const double f = std::abs(dkds_per_mm2[i]);
-    if (!std::isfinite(f) || f <= global_mean || f <= options.c2_min_dkds_per_mm2) continue;
+    if (!std::isfinite(f) || f <= candidate_bar_per_mm2 || f <= options.c2_min_dkds_per_mm2) {
+      continue;
+    }
     const std::size_t lo = i >= h ? i - h : 0;
     const std::size_t hi = std::min(n - 1, i + h);
     double local_sum = 0.0;

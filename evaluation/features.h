@@ -37,6 +37,18 @@ std::vector<std::size_t> FindCornersByTurningAngle(const std::vector<Eigen::Vect
 std::vector<std::size_t> FindC2Discontinuities(const std::vector<double>& dkds_per_mm2,
                                                const EvaluationOptions& options);
 
+// The rule's candidate bar on its own path: the mean |F| of the defined
+// values (0 when none is).
+double C2CandidateBar(const std::vector<double>& dkds_per_mm2);
+
+// The same rule with the candidate bar given instead of the path's own
+// mean. A before/after comparison judges both paths against one bar (the
+// input's): with its own, a path made smoother has a lower bar, and a bump
+// that the same bar would pass over counts as a break.
+std::vector<std::size_t> FindC2DiscontinuitiesAbove(const std::vector<double>& dkds_per_mm2,
+                                                    const EvaluationOptions& options,
+                                                    double candidate_bar_per_mm2);
+
 // Mathematical inflexions in 3-D: the binormal flips, B_a . B_b < 0, between
 // consecutive stations a < b that have a binormal (k > min_curvature_per_mm);
 // stations without one in between are skipped. For a plane curve this is the

@@ -85,6 +85,15 @@ std::vector<std::size_t> MatchPositions(const Polyline& stations,
   return found;
 }
 
+// The run of `evaluation` with this run_index (runs are in index order,
+// each index at most once), or null.
+const EvaluatedRun* FindRun(const PathEvaluation& evaluation, std::size_t run_index) {
+  const auto it = std::lower_bound(
+      evaluation.runs.begin(), evaluation.runs.end(), run_index,
+      [](const EvaluatedRun& run, std::size_t index) { return run.run_index < index; });
+  return it != evaluation.runs.end() && it->run_index == run_index ? &*it : nullptr;
+}
+
 }  // namespace
 
 void ClassifyRun(const EvaluationOptions& options, const InflexionThresholds& thresholds,
@@ -98,9 +107,15 @@ void ClassifyRun(const EvaluationOptions& options, const InflexionThresholds& th
     CHECK_LT(i, s.size());
     run->flags[i] |= kFeatureCorner | kFeatureHardBreak;
   }
-  for (std::size_t i : FindC2Discontinuities(s.dkds_per_mm2, options)) {
-    run->flags[i] |= kFeatureC2Discontinuity;
-  }
+  const double own_bar = C2CandidateBar(s.dkds_per_mm2);
+  const std::vector<std::size_t> own_c2 =
+      FindC2DiscontinuitiesAbove(s.dkds_per_mm2, options, own_bar);
+  const bool given_bar = std::isfinite(run->c2_candidate_bar_per_mm2);
+  if (!given_bar) run->c2_candidate_bar_per_mm2 = own_bar;
+  const std::vector<std::size_t> c2 =
+      given_bar ? FindC2DiscontinuitiesAbove(s.dkds_per_mm2, options, run->c2_candidate_bar_per_mm2)
+                : own_c2;
+  for (std::size_t i : c2) run->flags[i] |= kFeatureC2Discontinuity;
   run->inflexions = FindInflexions(s, options, thresholds);
   for (const Inflexion& inf : run->inflexions) {
     run->flags[inf.index] |= kFeatureInflexionMath;
@@ -110,6 +125,7 @@ void ClassifyRun(const EvaluationOptions& options, const InflexionThresholds& th
   run->metrics = ComputeDifferentialMetrics(s, options);
   run->metrics.cycle_time_s = cycle_time_s;
   CountFeatures(run->flags, &run->metrics);
+  run->metrics.num_c2_discontinuities_own_bar = own_c2.size();
   run->metrics.num_inflexions_math = run->inflexions.size();
   run->metrics.num_inflexions_engineering = static_cast<std::size_t>(
       std::count_if(run->inflexions.begin(), run->inflexions.end(),
@@ -203,7 +219,8 @@ PathEvaluation EvaluateSplinePath(const std::vector<SplinePiece>& pieces,
                                   const EvaluationOptions& options, const MachineLimits& limits,
                                   const std::string& source_name,
                                   const EvaluationProgress& progress,
-                                  const std::vector<std::vector<Eigen::Vector3d>>* corner_positions) {
+                                  const std::vector<std::vector<Eigen::Vector3d>>* corner_positions,
+                                  const PathEvaluation* c2_reference) {
   CheckValid(options, limits);
   PathEvaluation out;
   out.kind = PathEvaluation::Kind::kSpline;
@@ -258,6 +275,12 @@ PathEvaluation EvaluateSplinePath(const std::vector<SplinePiece>& pieces,
   for (const Box& b : boxes) box.Merge(b);
   out.bounding_box_diagonal_mm = Diagonal(box.lo, box.hi);
   out.thresholds = DeriveInflexionThresholds(options, out.bounding_box_diagonal_mm);
+  if (c2_reference != nullptr && options.c2_bar_from_input) {
+    for (EvaluatedRun& ev : out.runs) {
+      const EvaluatedRun* input = FindRun(*c2_reference, ev.run_index);
+      if (input != nullptr) ev.c2_candidate_bar_per_mm2 = input->c2_candidate_bar_per_mm2;
+    }
+  }
   ProgressCounter counter(progress, out.runs.size());
   ParallelFor(out.runs.size(), options.threads, [&](std::size_t r) {
     ClassifyRun(options, out.thresholds, hard_breaks[r], &out.runs[r]);

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ struct EvaluatedRun {
   std::vector<Inflexion> inflexions;
   std::vector<KnotJump> knot_jumps;   // splines only
   PathMetrics metrics;
+  // The C2 rule's candidate bar (1/mm^2) for this run, set before
+  // ClassifyRun: the input run's in a before/after comparison (see
+  // EvaluateSplinePath), NaN for the run's own mean (the paper's rule).
+  // ClassifyRun leaves the bar it used here.
+  double c2_candidate_bar_per_mm2 = std::numeric_limits<double>::quiet_NaN();
   // Splines only (empty for G01): analytic values at the same stations and
   // their differential metrics (no features).
   DifferentialSamples analytic;
@@ -74,11 +80,17 @@ PathEvaluation EvaluateToolPath(const ToolPath& path, const EvaluationOptions& o
 // `corner_positions` (optional) lists per run, in the order the runs appear in
 // `pieces`, hard-break positions (mm) in path order; each marks the first
 // station at or after the previous one's that lies within merge_distance_mm.
+// `c2_reference` (optional: the input's evaluation in a before/after
+// comparison, with options.c2_bar_from_input) gives each run the C2
+// candidate bar of the input run with the same run_index, so that both
+// sides are judged against one bar; metrics.num_c2_discontinuities_own_bar
+// keeps the count against the run's own.
 PathEvaluation EvaluateSplinePath(
     const std::vector<SplinePiece>& pieces, const EvaluationOptions& options,
     const MachineLimits& limits, const std::string& source_name = "",
     const EvaluationProgress& progress = nullptr,
-    const std::vector<std::vector<Eigen::Vector3d>>* corner_positions = nullptr);
+    const std::vector<std::vector<Eigen::Vector3d>>* corner_positions = nullptr,
+    const PathEvaluation* c2_reference = nullptr);
 
 // Shared by both: features and metrics of one run's samples. `hard_breaks`
 // are station indices, flagged as corners (the paper's shape corners are

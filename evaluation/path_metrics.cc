@@ -79,6 +79,7 @@ PathMetrics CombineMetrics(const std::vector<PathMetrics>& runs) {
     t.num_corners += r.num_corners;
     t.num_hard_breaks += r.num_hard_breaks;
     t.num_c2_discontinuities += r.num_c2_discontinuities;
+    t.num_c2_discontinuities_own_bar += r.num_c2_discontinuities_own_bar;
     t.num_inflexions_math += r.num_inflexions_math;
     t.num_inflexions_engineering += r.num_inflexions_engineering;
     t.num_knot_c2_breaks += r.num_knot_c2_breaks;

@@ -25,6 +25,10 @@ struct PathMetrics {
   std::size_t num_corners = 0;  // turning-angle corners and passed-in hard breaks
   std::size_t num_hard_breaks = 0;  // of those, the stations passed in as hard breaks
   std::size_t num_c2_discontinuities = 0;
+  // The same rule with each run's own candidate bar (the paper's rule on
+  // this path alone); equal to num_c2_discontinuities unless a run was
+  // given another bar (EvaluatedRun::c2_candidate_bar_per_mm2).
+  std::size_t num_c2_discontinuities_own_bar = 0;
   std::size_t num_inflexions_math = 0;
   std::size_t num_inflexions_engineering = 0;
   // Splines only: knots/joins whose curvature vector jumps by more than

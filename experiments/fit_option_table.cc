@@ -234,6 +234,9 @@ void AddEvaluationRows(std::vector<FitOptionBinding>* t) {
   t->push_back(Double(KEY_FIELD(evaluation.station_chordal_tolerance_mm), Closed(0, kBig),
                       "evaluation: chordal tolerance eps of curves' stations, steps about "
                       "sqrt(8 eps / k) on bends (mm); 0 = the input's CAM tolerance"));
+  t->push_back(Bool(KEY_FIELD(evaluation.c2_bar_from_input),
+                    "evaluation: the output's C2 candidate bar is the input run's mean |dk/ds| "
+                    "(false: each side's own)"));
   t->push_back(Bool(KEY_FIELD(evaluation.curvature_stations),
                     "evaluation: curves' stations follow their curvature (false: equal steps "
                     "of h)"));

@@ -135,7 +135,10 @@ std::string FitSummaryMarkdown(const FitReportInput& r, const PathEvaluation& in
   Row(md, "stations evaluated", n(a.num_points), n(b.num_points));
   Row(md, "shape corners (of which hard breaks)", n(a.num_corners) + " (" + n(a.num_hard_breaks) + ")",
       n(b.num_corners) + " (" + n(b.num_hard_breaks) + ")");
-  Row(md, "C2 discontinuities", n(a.num_c2_discontinuities), n(b.num_c2_discontinuities));
+  Row(md, "C2 discontinuities (the input's bar on both sides)", n(a.num_c2_discontinuities),
+      n(b.num_c2_discontinuities));
+  Row(md, "C2 discontinuities (each side's own bar)", n(a.num_c2_discontinuities_own_bar),
+      n(b.num_c2_discontinuities_own_bar));
   Row(md, "mathematical inflexions", n(a.num_inflexions_math), n(b.num_inflexions_math));
   Row(md, "engineering inflexions", n(a.num_inflexions_engineering), n(b.num_inflexions_engineering));
   Row(md, "max curvature (1/mm)", Number(a.max_curvature_per_mm), Number(b.max_curvature_per_mm));

@@ -79,7 +79,7 @@ ProgramEvaluation EvaluateFittedProgram(const ToolPath& toolpath, const ToolPath
   output_options.station_spacing_mm = out.before.station_spacing_mm;
   output_options.station_chordal_tolerance_mm = out.before.station_chordal_tolerance_mm;
   out.after = EvaluateSplinePath(pieces, output_options, options.machine, toolpath.source_name,
-                                 nullptr, &output_corners);
+                                 nullptr, &output_corners, &out.before);
   return out;
 }
 

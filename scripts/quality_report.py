@@ -122,6 +122,7 @@ def fit(binary, path, tol, options, work):
         "output_blocks": blocks,
         "control_points": t["control_points"],
         "c2_in": c2(ein), "c2_out": c2(eout),
+        "c2_out_own_bar": eout.get("num_c2_discontinuities_own_bar", c2(eout)),
         "kmax_in": ein["max_curvature_per_mm"], "kmax_out": eout["max_curvature_per_mm"],
         "cycle_in": ein["cycle_time_s"], "cycle_out": eout["cycle_time_s"],
         "path_max_mm": d["certificate"]["path_max_deviation_mm"],
@@ -172,7 +173,8 @@ def main():
     keys = ["file", "eps_mm", "tol_label", "tol_mm", "method", "spline_share", "line_share",
             "cubic_move_share", "moves_per_block",
             "output_blocks", "poly_moves_per_block", "poly_blocks", "poly_band_mm",
-            "poly_violations", "poly_error", "control_points", "c2_in", "c2_out", "kmax_in", "kmax_out",
+            "poly_violations", "poly_error", "control_points", "c2_in", "c2_out",
+            "c2_out_own_bar", "kmax_in", "kmax_out",
             "cycle_in", "cycle_out", "points_max_mm", "path_max_mm", "violations", "wall_s",
             "error"]
     with open(os.path.join(out_dir, "quality.csv"), "w", newline="") as f:
@@ -203,9 +205,11 @@ def main():
                 "control point) and, after the slash, of the same fit written in sinumerik_poly "
                 "(POLY: a block per knot span; its own run, band checked on its printed program). "
                 "C2 breaks: "
-                "the C2 rule on the stations, the same detector on both sides.\n\n")
+                "the C2 rule on the stations, the same detector with the same candidate bar "
+                "(the input run's mean |dk/ds|) on both sides; in brackets the output judged "
+                "against its own mean, the paper's rule on that path alone.\n\n")
         f.write("| file | tol (mm) | method | fitted share (lines) | moves in cubics | moves/block BSPLINE / POLY "
-                "| C2 breaks in -> out "
+                "| C2 breaks in -> out (own bar) "
                 "| max k in -> out (1/mm) | cycle in -> out (s) | CP | band max a / b (mm) | "
                 "fit wall (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
@@ -218,11 +222,12 @@ def main():
                     else "error")
             if r.get("poly_violations"):
                 poly += " (%d outside)" % r["poly_violations"]
-            f.write("| %s | %s | %s | %.0f %% (%.0f %%) | %.0f %% | %.2f / %s | %d -> %d | %s -> %s | "
+            f.write("| %s | %s | %s | %.0f %% (%.0f %%) | %.0f %% | %.2f / %s | %d -> %d (%d) | %s -> %s | "
                     "%s -> %s | %d | %s / %s | %.1f |\n" % (
                         r["file"], tol, r["method"], 100 * r["spline_share"],
                         100 * r["line_share"], 100 * r["cubic_move_share"],
-                        r["moves_per_block"], poly, r["c2_in"], r["c2_out"], g(r["kmax_in"]),
+                        r["moves_per_block"], poly, r["c2_in"], r["c2_out"],
+                        r["c2_out_own_bar"], g(r["kmax_in"]),
                         g(r["kmax_out"]), g(r["cycle_in"], 5), g(r["cycle_out"], 5),
                         r["control_points"], g(r["points_max_mm"]), g(r["path_max_mm"]),
                         r["wall_s"]))

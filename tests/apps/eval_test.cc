@@ -24,7 +24,7 @@ TEST(EvalCommand, WritesSummaryPointsAndFigures) {
 
   const std::string json = ReadAll(dir / "summary.json");
   EXPECT_NE(json.find("\"schema\":\"tpfit.eval.summary\""), std::string::npos);
-  EXPECT_NE(json.find("\"schema_version\":3"), std::string::npos);
+  EXPECT_NE(json.find("\"schema_version\":4"), std::string::npos);
   EXPECT_NE(json.find("\"path_kind\":\"g01\""), std::string::npos);
   EXPECT_NE(json.find("\"tolerance_mm\":0.01"), std::string::npos);
   for (const char* field : {"\"total\"", "\"runs\"", "\"cycle_time_s\"", "\"max_curvature_per_mm\"",

@@ -369,5 +369,72 @@ TEST(LikeForLike, ACurveIsSeenAsFinelyOnItsTightBendAsItsCamChords) {
   EXPECT_GT(uniform.total.num_c2_discontinuities, input.total.num_c2_discontinuities);
 }
 
+// One G1 run: 10 mm of jitter (the CAM noise a fit removes), then a line
+// that runs into a 50 mm arc, a mild C2 break whose |dk/ds| spike is far
+// below the jitter's mean. The output replaces the jitter with a straight
+// cubic and keeps the line and arc unchanged. Judged by its own (now much
+// lower) mean, the output gains a C2 break on the part it did not touch;
+// judged by the input's bar, as the input is, it does not.
+Polyline JitterThenLineIntoArc() {
+  Polyline p;
+  for (int i = 0; i <= 50; ++i) {
+    const double y = (i == 0 || i == 50) ? 0.0 : 0.02 * std::sin(2.3 * i);
+    p.emplace_back(0.2 * i, y, 0.0);
+  }
+  for (int i = 1; i <= 50; ++i) p.emplace_back(10.0 + 0.2 * i, 0.0, 0.0);
+  constexpr double kArcRadius = 50.0;
+  for (int i = 1; i <= 50; ++i) {
+    const double t = 0.2 * i / kArcRadius;
+    p.emplace_back(20.0 + kArcRadius * std::sin(t), kArcRadius * (1.0 - std::cos(t)), 0.0);
+  }
+  return p;
+}
+
+// Stations flagged as C2 breaks within `within_mm` of `where`.
+int C2BreaksNear(const PathEvaluation& e, const Eigen::Vector3d& where, double within_mm) {
+  int n = 0;
+  for (const EvaluatedRun& run : e.runs) {
+    for (std::size_t i = 0; i < run.flags.size(); ++i) {
+      if ((run.flags[i] & kFeatureC2Discontinuity) &&
+          (run.samples.points_mm[i] - where).norm() <= within_mm) {
+        ++n;
+      }
+    }
+  }
+  return n;
+}
+
+TEST(LikeForLike, AnUnchangedMoveIsJudgedByTheInputsC2BarOnBothSides) {
+  const Polyline input_points = JitterThenLineIntoArc();
+  const PathEvaluation input = EvaluateToolPath(PathOf(input_points), WithSpacing(0.2), MachineLimits());
+  const Polyline kept(input_points.begin() + 50, input_points.end());
+  const std::vector<SplinePiece> pieces = {
+      {BSplineFromControlPoints({{0, 0, 0}, {10.0 / 3, 0, 0}, {20.0 / 3, 0, 0}, {10, 0, 0}}), 1200.0, 0},
+      {Degree1(kept), 1200.0, 0}};
+  const Eigen::Vector3d junction(20, 0, 0);
+  EvaluationOptions own_bar = WithSpacing(0.2);
+  own_bar.c2_bar_from_input = false;
+  const PathEvaluation judged_alone =
+      EvaluateSplinePath(pieces, own_bar, MachineLimits(), "", nullptr, nullptr, &input);
+  const PathEvaluation judged_alike =
+      EvaluateSplinePath(pieces, WithSpacing(0.2), MachineLimits(), "", nullptr, nullptr, &input);
+  ASSERT_EQ(input.runs.size(), 1u);
+  ASSERT_EQ(judged_alike.runs.size(), 1u);
+  // The jitter raises the input's bar far above the junction's spike.
+  EXPECT_EQ(C2BreaksNear(input, junction, 0.5), 0);
+  EXPECT_GT(input.runs[0].c2_candidate_bar_per_mm2, 10.0 * judged_alone.runs[0].c2_candidate_bar_per_mm2);
+  // Alone, the smoothed run's low bar lets the unchanged junction through.
+  EXPECT_EQ(C2BreaksNear(judged_alone, junction, 0.5), 1);
+  // Alike: the input's bar, the input's verdict there; the count against
+  // the run's own bar is kept beside it.
+  EXPECT_EQ(judged_alike.runs[0].c2_candidate_bar_per_mm2, input.runs[0].c2_candidate_bar_per_mm2);
+  EXPECT_EQ(C2BreaksNear(judged_alike, junction, 0.5), 0);
+  EXPECT_EQ(judged_alike.total.num_c2_discontinuities_own_bar,
+            judged_alone.total.num_c2_discontinuities);
+  EXPECT_EQ(judged_alone.total.num_c2_discontinuities_own_bar,
+            judged_alone.total.num_c2_discontinuities);
+  EXPECT_LT(judged_alike.total.num_c2_discontinuities, judged_alone.total.num_c2_discontinuities);
+}
+
 }  // namespace
 }  // namespace tpfit

@@ -149,7 +149,7 @@ TEST(EvaluationWriter, SummaryCarriesSchemaAndCsvOneRowPerStation) {
   const PathEvaluation e = EvaluateToolPath(PathOf({TestPolyline()}), EvaluationOptions(), MachineLimits());
   const std::string json = EvaluationSummaryJson(e);
   EXPECT_NE(json.find("\"schema\":\"tpfit.eval.summary\""), std::string::npos) << json.substr(0, 200);
-  EXPECT_NE(json.find("\"schema_version\":3"), std::string::npos);
+  EXPECT_NE(json.find("\"schema_version\":4"), std::string::npos);
   EXPECT_NE(json.find("\"cycle_time_s\""), std::string::npos);
   EXPECT_NE(json.find("\"path_kind\":\"g01\""), std::string::npos);
   const std::string csv = EvaluationPointsCsv(e);
