@@ -163,6 +163,9 @@ bool MachineLimits::IsValid(std::string* why) const {
   if (!(std::isfinite(spline_sample_spacing_mm) && spline_sample_spacing_mm > 0.0)) {
     return Fail(why, "spline_sample_spacing_mm must be > 0");
   }
+  if (!(std::isfinite(spline_bound_sample_spacing_mm) && spline_bound_sample_spacing_mm >= 0.0)) {
+    return Fail(why, "spline_bound_sample_spacing_mm must be >= 0 (0: no refinement)");
+  }
   return true;
 }
 
@@ -236,6 +239,32 @@ double EstimatePolylineCycleTime(const Polyline& points, const std::vector<doubl
   return ScanCycleTime(lengths, station, caps, limits.max_acceleration_mm_per_s2);
 }
 
+namespace {
+
+// Whether the curvature bound at one of the span's `steps` + 1 uniform
+// samples on [u0, u1] comes within kBoundRefineFactor of `speed`: the span's
+// bound may then bind, and a segment capped by its ends' bounds holds the
+// low speed over a whole sample step beside a curvature peak.
+bool CurvatureBoundNear(const BSplineCurve& curve, int span, double u0, double u1, int steps,
+                        double speed, const MachineLimits& limits) {
+  constexpr double kBoundRefineFactor = 2.0;
+  const Eigen::Vector3d* local = &curve.control_points[span - curve.degree];
+  for (int k = 0; k <= steps; ++k) {
+    const double u = k == steps ? u1 : u0 + (u1 - u0) * k / steps;
+    Eigen::Vector3d d[3];
+    EvaluateSpanDerivatives(curve.knots.data(), curve.degree, span, u, local, 2, d);
+    const double speed_u = d[1].norm();
+    if (!(speed_u > 0.0)) continue;
+    const double kappa = d[1].cross(d[2]).norm() / (speed_u * speed_u * speed_u);
+    if (kappa > 0.0 && RadiusSpeedLimit(1.0 / kappa, limits) < kBoundRefineFactor * speed) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
                                const std::vector<double>& feed_mm_per_min,
                                const MachineLimits& given) {
@@ -258,8 +287,16 @@ double EstimateSplineCycleTime(const std::vector<BSplineCurve>& curves,
       // the chords between samples.
       double polygon_mm = 0.0;
       for (int i = 1; i <= curve.degree; ++i) polygon_mm += (local[i] - local[i - 1]).norm();
-      const int steps =
+      int steps =
           std::max(1, static_cast<int>(std::ceil(polygon_mm / limits.spline_sample_spacing_mm)));
+      if (limits.spline_bound_sample_spacing_mm > 0.0) {
+        const int fine = std::max(
+            1, static_cast<int>(std::ceil(polygon_mm / limits.spline_bound_sample_spacing_mm)));
+        if (fine > steps &&
+            CurvatureBoundNear(curve, span, breaks[j], breaks[j + 1], steps, speed, limits)) {
+          steps = fine;
+        }
+      }
       const std::size_t first_segment = lengths.size();
       Eigen::Vector3d last_point = Eigen::Vector3d::Zero();
       std::size_t junction_station = kNoJunction;

@@ -20,7 +20,9 @@
 //   end to end the tool cannot speed up between vertices. Without
 //   corner_arc_within_moves (grbl) the bound is at the vertex only.
 //   Spline station with curvature k: v <= sqrt(a_max / k), v <= cbrt(j_max / k^2),
-//   on the sample segments either side of it too (a bound along the curve).
+//   on the sample segments either side of it too (a bound along the curve);
+//   spans where that bound may bind are sampled finely
+//   (spline_bound_sample_spacing_mm), so the bound's reach is a short step.
 //   An interior knot where a curve is only C0 (degree-1 G1 fallbacks) and a
 //   join between curves are corners by the junction-deviation model.
 // - Block rate: a G01 move of length L is one block: v <= L * block_rate on it;
@@ -62,6 +64,14 @@ struct MachineLimits {
   // Spacing of the curvature samples along a spline (mm): each knot span
   // gets one uniform parameter step per this length of its control polygon.
   double spline_sample_spacing_mm = 0.1;
+  // Where the curvature bound at a span's samples comes within 2x of the
+  // commanded speed, the span is sampled again at this spacing (mm; 0: not).
+  // A segment is capped by both its ends' bounds, so each curvature peak
+  // holds its low speed over a sample step either side: at 0.1 mm that alone
+  // made mb31's fit (0.01 mm) 1.9 s slower than its input, 0.9 s at 0.02 mm,
+  // 0.8 s at 0.005 mm (the input's corner arcs are exact). Refining only the
+  // spans where the bound may bind keeps the sample count of long paths.
+  double spline_bound_sample_spacing_mm = 0.005;
 
   bool IsValid(std::string* why) const;
 };

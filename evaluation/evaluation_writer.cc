@@ -78,6 +78,7 @@ void WriteLimits(const MachineLimits& l, JsonWriter* w) {
       .Field("corner_arc_within_moves", l.corner_arc_within_moves)
       .Field("corner_arc_time", l.corner_arc_time)
       .Field("spline_sample_spacing_mm", l.spline_sample_spacing_mm)
+      .Field("spline_bound_sample_spacing_mm", l.spline_bound_sample_spacing_mm)
       .EndObject();
 }
 

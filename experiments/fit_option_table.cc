@@ -262,6 +262,9 @@ void AddEvaluationRows(std::vector<FitOptionBinding>* t) {
                     "the vertex only)"));
   t->push_back(Double(KEY_FIELD(machine.spline_sample_spacing_mm), OpenLow(0, kBig),
                       "cycle time: curvature sample spacing along splines (mm)"));
+  t->push_back(Double(KEY_FIELD(machine.spline_bound_sample_spacing_mm), Closed(0, kBig),
+                      "cycle time: finer spacing (mm) of the spans where the curvature bound "
+                      "may bind (0: none)"));
 }
 
 void AddFitRows(std::vector<FitOptionBinding>* t) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <Eigen/Geometry>
 #include <limits>
 
 #include "evaluation/cycle_time.h"
@@ -132,6 +133,48 @@ TEST(CycleTimeAnchor, ZigzagWithJunctionDeviationMatchesASimulation) {
   const double plain = SimulateZigzag(kSegments, kLength, kFeed / 60.0, corner, kAccel, 0.0);
   EXPECT_NEAR(EstimatePolylineCycleTime(zigzag, feeds, l), plain, kSimulationRelTol * plain);
   EXPECT_LT(plain, expected);
+}
+
+// T = integral ds / v(s) with v(s) = min(feed, cbrt(j / k(s)^2)) (no
+// acceleration limit: the speed follows its bound), by Simpson's rule on
+// 20,000 parameter steps per span of the curve's own derivatives.
+double JerkBoundTimeByQuadrature(const BSplineCurve& curve, double speed, double jerk) {
+  constexpr int kSteps = 20000;
+  const std::vector<double> breaks = curve.Breakpoints();
+  double time_s = 0.0;
+  for (std::size_t j = 0; j + 1 < breaks.size(); ++j) {
+    const double du = (breaks[j + 1] - breaks[j]) / kSteps;
+    for (int i = 0; i <= kSteps; ++i) {
+      Eigen::Vector3d d[3];
+      curve.EvaluateDerivatives(breaks[j] + i * du, 2, d);
+      const double speed_u = d[1].norm();
+      const double k = d[1].cross(d[2]).norm() / std::pow(speed_u, 3);
+      const double v = k > 0.0 ? std::min(speed, std::cbrt(jerk / (k * k))) : speed;
+      const double weight = (i == 0 || i == kSteps) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+      time_s += weight * speed_u / v * du / 3.0;
+    }
+  }
+  return time_s;
+}
+
+// A hairpin whose curvature peaks at 7.6 /mm: the jerk bound binds over a
+// short stretch around the peak. A segment between samples is capped by
+// both its ends' bounds, so with samples 0.1 mm apart the peak's low speed
+// holds over a step either side; the spans where the bound may bind are
+// sampled finely instead and the estimate meets the integral.
+TEST(CycleTimeAnchor, ACurvatureBoundPeakCostsItsOwnLengthNotASampleStep) {
+  constexpr double kJerk = 50000.0, kFeed = 12000.0;
+  const BSplineCurve hairpin = BSplineFromControlPoints({{0, 0, 0}, {12, 0, 0}, {12, 1.2, 0}, {0, 1.2, 0}});
+  MachineLimits l = Limits(0.0, kJerk);
+  const double exact = JerkBoundTimeByQuadrature(hairpin, kFeed / 60.0, kJerk);
+  const double refined = EstimateSplineCycleTime({hairpin}, {kFeed}, l);
+  l.spline_bound_sample_spacing_mm = 0.0;
+  const double coarse = EstimateSplineCycleTime({hairpin}, {kFeed}, l);
+  // Measured: 0.130983 s by quadrature, 0.131113 refined (+0.10 %: each
+  // segment still runs at the lower of its ends' bounds), 0.133632 with the
+  // 0.1 mm samples alone (+2.0 %).
+  EXPECT_NEAR(refined, exact, 2e-3 * exact);
+  EXPECT_GT(coarse - exact, 10.0 * std::abs(refined - exact));
 }
 
 }  // namespace
