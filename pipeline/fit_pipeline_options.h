@@ -113,6 +113,11 @@ struct SpanMethodOptions {
   // when that fit fails (span_fit.cc MeetPolylinesTangent). Without it the
   // joint is a kink between the cut's estimated tangent and that move.
   bool tangent_to_polyline = true;
+  // A span's ends (corners or run ends) leave along the input's own first
+  // and last moves, the corner's legs, so the output turns at a corner as
+  // the input does; false: along the least-squares tangent of its first
+  // soft_break_tangent_window points, which may turn the corner sharper.
+  bool corner_leg_tangents = true;
   // A joint whose directions differ by at most this (rad) counts as tangent
   // already and is not re-fitted. 1e-3 rad: a kink of 0.06 deg.
   double polyline_joint_angle_rad = 1e-3;

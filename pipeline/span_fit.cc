@@ -418,12 +418,20 @@ SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
   RangeFitter f{plan, options, fitter, span.feed_mm_per_min, &out, span.first_point,
                 span.last_point, {}};
   // One-sided tangents at the span's ends (from its own points only): a
-  // free cubic end with nothing to fair it curls within the band.
+  // free cubic end with nothing to fair it curls within the band. With
+  // span.corner_leg_tangents the corner's legs, the span's first and last
+  // moves, else the least-squares tangent of its end points; where a fit
+  // along them fails, none (FitRange).
   std::optional<Eigen::Vector3d> start, end;
   const std::size_t a = span.first_point, b = span.last_point;
-  if (b - a >= 3 && options.soft_break_tangent_window > 0) {
-    const std::vector<Eigen::Vector3d> points(plan.pre.reduced_points.begin() + a,
-                                              plan.pre.reduced_points.begin() + b + 1);
+  const std::vector<Eigen::Vector3d>& all = plan.pre.reduced_points;
+  if (options.span.corner_leg_tangents && b - a >= 2) {
+    const Eigen::Vector3d ts = all[a + 1] - all[a];
+    const Eigen::Vector3d te = all[b] - all[b - 1];
+    if (ts.squaredNorm() > 0.0) start = ts.normalized();
+    if (te.squaredNorm() > 0.0) end = te.normalized();
+  } else if (b - a >= 3 && options.soft_break_tangent_window > 0) {
+    const std::vector<Eigen::Vector3d> points(all.begin() + a, all.begin() + b + 1);
     const int w = options.soft_break_tangent_window;
     const Eigen::Vector3d ts = LeastSquaresTangent(points, 0, w);
     const Eigen::Vector3d te = LeastSquaresTangent(points, points.size() - 1, w);

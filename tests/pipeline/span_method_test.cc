@@ -217,6 +217,9 @@ TEST(SpanMethod, AFreeEndMayTurnIntoItsCornerAsSharplyAsTheInput) {
     FitPipelineOptions o;
     o.tolerance_mm = 0.01;
     o.span.corner_zone_segments = zone;
+    // Span ends along their least-squares tangents, free where that fails:
+    // the corner legs' tangents (the default) leave no end free here.
+    o.span.corner_leg_tangents = false;
     // The zone alone: no second ratio below the run's sharpest vertex, and
     // no deeper halving of the too-sharp pieces next to the corner.
     o.span.max_curvature_ratio_below_run_max = o.span.max_curvature_ratio;
@@ -239,6 +242,41 @@ TEST(SpanMethod, AFreeEndMayTurnIntoItsCornerAsSharplyAsTheInput) {
   EXPECT_LT(with.stats.span_rejected_curvature, without.stats.span_rejected_curvature);
   EXPECT_LE(g1_moves(with) * 4, g1_moves(without));
   ExpectInsideAndNoSharperThanTheInput(run, with, 0.01);
+}
+
+// A corner is met as the input meets it: the spans either side leave along
+// the corner's own legs, so the output turns there by the input's angle (a
+// sharper turn is a slower corner, and a gentler one cuts it). Along
+// least-squares tangents of the end points it turns by another angle.
+TEST(SpanMethod, ACornerIsTurnedByTheInputsOwnAngle) {
+  const G1Run run = ButterflyCornerRun(110, 40);
+  constexpr std::size_t kCorner = 110;
+  const std::vector<Eigen::Vector3d>& p = run.points_mm;
+  const double input_turn =
+      std::acos((p[kCorner] - p[kCorner - 1]).normalized().dot((p[kCorner + 1] - p[kCorner]).normalized()));
+  const auto output_turn = [&](bool legs) {
+    FitPipelineOptions o;
+    o.tolerance_mm = 0.01;
+    o.span.corner_leg_tangents = legs;
+    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+    const RunFitResult fit = FitRun(run, o, *fitter);
+    ExpectInsideAndNoSharperThanTheInput(run, fit, 0.01);
+    for (std::size_t i = 0; i + 1 < fit.pieces.size(); ++i) {
+      if (fit.pieces[i].last_point != kCorner) continue;
+      const BSplineCurve& in = fit.pieces[i].curve;
+      const BSplineCurve& out = fit.pieces[i + 1].curve;
+      Eigen::Vector3d din[2], dout[2];
+      in.EvaluateDerivatives(in.EndParameter(), 1, din);
+      out.EvaluateDerivatives(out.StartParameter(), 1, dout);
+      EXPECT_TRUE(in.degree == 3 || out.degree == 3) << "both sides kept as G1";
+      return std::acos(std::clamp(din[1].normalized().dot(dout[1].normalized()), -1.0, 1.0));
+    }
+    ADD_FAILURE() << "no joint at the corner";
+    return 0.0;
+  };
+  ASSERT_GT(input_turn, 1.0);  // 66 degrees
+  EXPECT_NEAR(output_turn(true), input_turn, 1e-6);
+  EXPECT_GT(std::abs(output_turn(false) - input_turn), 1e-3);
 }
 
 // A span fit sharper than 3 x its own points is accepted up to 5 x while it
@@ -360,6 +398,9 @@ TEST(SpanMethod, NoFittedPieceRunsBackwardsInsideTheBand) {
       o.tolerance_mm = tolerance;
       o.spline_output = true;
       o.span.reject_backtracking = reject;
+      // Span ends along their least-squares tangents, as when the loop was
+      // found: along the corner legs (the default) no fit loops here.
+      o.span.corner_leg_tangents = false;
       UsePointDistanceRefitsWithoutFairing(&o);
       // The curvature ceiling also rejects most loops (they turn sharply):
       // lifted here, so that the backtracking check alone stands guard.
