@@ -136,35 +136,92 @@ void MeasureTable(const BSplineCurve& curve, const StationRule& rule, bool start
   }
 }
 
+// Parameter of measure `target` by linear interpolation in the table.
+double ParameterOfMeasure(const std::vector<double>& table_u, const std::vector<double>& table_m,
+                          double target) {
+  const auto it = std::lower_bound(table_m.begin(), table_m.end(), target);
+  if (it == table_m.begin()) return table_u.front();
+  if (it == table_m.end()) return table_u.back();
+  const std::size_t i = static_cast<std::size_t>(it - table_m.begin());
+  const double dm = table_m[i] - table_m[i - 1];
+  const double t = dm > 0.0 ? (target - table_m[i - 1]) / dm : 0.0;
+  return table_u[i - 1] + t * (table_u[i] - table_u[i - 1]);
+}
+
+// The parameter of the curve point at chord `h` from its start (from_end
+// false) or end, found along the table from that end and bisected; NaN when
+// the whole curve lies within h of that end.
+double ParameterAtChord(const BSplineCurve& curve, const std::vector<double>& table_u, double h,
+                        bool from_end) {
+  constexpr int kBisections = 40;
+  const double end_u = from_end ? table_u.back() : table_u.front();
+  const Eigen::Vector3d end = curve.Evaluate(end_u);
+  const std::size_t n = table_u.size();
+  double inside = end_u;
+  for (std::size_t k = 1; k < n; ++k) {
+    const double u = from_end ? table_u[n - 1 - k] : table_u[k];
+    if ((curve.Evaluate(u) - end).norm() < h) {
+      inside = u;
+      continue;
+    }
+    double lo = inside, hi = u;  // within h at lo, not at hi
+    for (int i = 0; i < kBisections; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      ((curve.Evaluate(mid) - end).norm() < h ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+  return kNoParameter;
+}
+
 // Steps along a curve of degree >= 2 equally spaced in the measure (equal
 // arc-length steps when no chordal tolerance is given), as many as make them
 // nearest to the rule's resolution (round, not ceil: ceil(L/h) steps are
 // shorter than h by up to half, so a spline output had more stations per mm
 // than the G01 input it replaced, and a corner between pieces, whose
 // finite-difference curvature is 2 sin(phi) over the chord of its
-// neighbours, read up to twice the input's at the same corner).
+// neighbours, read up to twice the input's at the same corner). Next to a
+// corner join the station sits at chord h from it, as the input's vertex
+// sits a move from its corner (equal steps put it up to h / 2 closer or
+// farther, and the corner read sharper or gentler for it: mb31 at
+// 0.01 mm, a raster turnaround 13.54 /mm on the input, 13.81 on a fit whose
+// station there was 0.144 mm away, h 0.15 mm).
 void AddCurve(const BSplineCurve& curve, std::size_t source, bool skip_first, bool start_corner,
               bool end_corner, const StationRule& rule, Stations* out) {
   std::vector<double> table_u, table_m;
   MeasureTable(curve, rule, start_corner, end_corner, &table_u, &table_m);
-  const double measure = table_m.back();
-  const int steps = std::max(1, static_cast<int>(std::lround(measure)));
-  std::size_t i = 0;
-  for (int k = skip_first ? 1 : 0; k <= steps; ++k) {
-    double u = curve.EndParameter();
-    if (k < steps) {
-      const double target = measure * k / steps;
-      while (i + 1 < table_m.size() && table_m[i] < target) ++i;  // targets ascend
-      if (i == 0) {
-        u = table_u.front();
-      } else {
-        const double dm = table_m[i] - table_m[i - 1];
-        const double t = dm > 0.0 ? (target - table_m[i - 1]) / dm : 0.0;
-        u = table_u[i - 1] + t * (table_u[i] - table_u[i - 1]);
-      }
-    }
+  const double h = rule.spacing_mm;
+  double u_first = kNoParameter, u_last = kNoParameter;
+  if (start_corner) u_first = ParameterAtChord(curve, table_u, h, /*from_end=*/false);
+  if (end_corner) u_last = ParameterAtChord(curve, table_u, h, /*from_end=*/true);
+  // Fixed stations only where they leave at least a step between them.
+  const auto measure_at = [&](double u) {
+    const auto it = std::lower_bound(table_u.begin(), table_u.end(), u);
+    if (it == table_u.begin()) return table_m.front();
+    if (it == table_u.end()) return table_m.back();
+    const std::size_t i = static_cast<std::size_t>(it - table_u.begin());
+    const double du = table_u[i] - table_u[i - 1];
+    const double t = du > 0.0 ? (u - table_u[i - 1]) / du : 0.0;
+    return table_m[i - 1] + t * (table_m[i] - table_m[i - 1]);
+  };
+  double lo = 0.0, hi = table_m.back();
+  const double m_first = std::isnan(u_first) ? lo : measure_at(u_first);
+  const double m_last = std::isnan(u_last) ? hi : measure_at(u_last);
+  if (!(m_last - m_first >= 1.0)) {
+    u_first = u_last = kNoParameter;  // too short: equal steps end to end
+  } else {
+    lo = m_first;
+    hi = m_last;
+  }
+  if (!skip_first) Add(curve.Evaluate(table_u.front()), source, table_u.front(), out);
+  if (!std::isnan(u_first)) Add(curve.Evaluate(u_first), source, u_first, out);
+  const int steps = std::max(1, static_cast<int>(std::lround(hi - lo)));
+  for (int k = 1; k < steps; ++k) {
+    const double u = ParameterOfMeasure(table_u, table_m, lo + (hi - lo) * k / steps);
     Add(curve.Evaluate(u), source, u, out);
   }
+  if (!std::isnan(u_last)) Add(curve.Evaluate(u_last), source, u_last, out);
+  Add(curve.Evaluate(curve.EndParameter()), source, curve.EndParameter(), out);
 }
 
 // Merges stations closer than the merge distance; remaps vertex_station.

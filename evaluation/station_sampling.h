@@ -24,7 +24,9 @@
 //   neighbours' chord, so neighbours pulled closer by the bend into the
 //   corner would read the same corner sharper than the input's (mb31 at
 //   0.01 mm: 13.7 -> 31.5 /mm at a raster turnaround, neighbours 0.06 mm
-//   away).
+//   away). The stations next to such a corner sit at chord h from it, as
+//   the input's vertices sit a move from theirs (equal steps put them up to
+//   h / 2 nearer or farther).
 // - A join between consecutive pieces appears once. Stations closer than the
 //   merge distance are then merged (ReducePoints), as the paper reduces points
 //   before any finite difference.

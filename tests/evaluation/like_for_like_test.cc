@@ -209,12 +209,15 @@ TEST(StationSampling, CurveStationsAreEquallySpacedAndJoinsAppearOnce) {
 
 // A curve gets the station count nearest to L / h, not the next one up: a
 // spline replacing G01 moves of length h is then seen at the input's own
-// resolution. A straight cubic 2.3 h long gets 2 steps (ceil: 3, of 0.77 h),
-// and at a corner between two such pieces the finite-difference curvature,
-// 2 sin(phi) over the neighbours' chord, is the corner's at moves of 1.15 h.
+// resolution. A straight cubic 2.3 h long gets 2 steps (ceil: 3, of 0.77 h):
+// of 1.15 h each where its join is not a corner; next to a corner the
+// station sits at h from it (the finite-difference curvature there, 2 sin(phi)
+// over the neighbours' chord, is then the corner's at moves of h).
 TEST(StationSampling, ACurveGetsTheStepCountNearestToItsLengthOverH) {
   StationRule rule;
   rule.spacing_mm = 0.15;
+  StationRule no_corners = rule;
+  no_corners.corner_angle_rad = M_PI;
   const Eigen::Vector3d corner(0.345, 0, 0);
   const BSplineCurve in = BSplineFromControlPoints(
       {Eigen::Vector3d::Zero(), corner / 3, 2 * corner / 3, corner}, /*degree=*/3);
@@ -222,10 +225,14 @@ TEST(StationSampling, ACurveGetsTheStepCountNearestToItsLengthOverH) {
   const BSplineCurve out = BSplineFromControlPoints(
       {corner, corner + (out_end - corner) / 3, corner + 2 * (out_end - corner) / 3, out_end},
       /*degree=*/3);
-  const Stations st = CurveStations({in, out}, rule);
+  const Stations st = CurveStations({in, out}, no_corners);
   ASSERT_EQ(st.points_mm.size(), 5u);  // 2 steps a piece, the join once
   EXPECT_NEAR((st.points_mm[1] - Eigen::Vector3d(0.1725, 0, 0)).norm(), 0.0, 1e-9);
   EXPECT_NEAR((st.points_mm[2] - corner).norm(), 0.0, 1e-12);
+  const Stations at_corner = CurveStations({in, out}, rule);
+  ASSERT_EQ(at_corner.points_mm.size(), 5u);
+  EXPECT_NEAR((at_corner.points_mm[1] - Eigen::Vector3d(0.195, 0, 0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((at_corner.points_mm[3] - Eigen::Vector3d(0.345, 0.15, 0)).norm(), 0.0, 1e-9);
   const Stations one = CurveStations({in}, [] {
     StationRule r;
     r.spacing_mm = 0.5;  // L / h = 0.69: one step
@@ -262,7 +269,7 @@ TEST(StationSampling, ACurvesStepsShortenToTheChordOfTheChordalTolerance) {
 // into the corner would pull them in and read the corner sharper than the
 // input does. A cubic that bends tightly into its end meets a straight leg
 // at a 90 degree corner.
-TEST(StationSampling, StepsNextToACornerJoinAreNotShortened) {
+TEST(StationSampling, TheStationsNextToACornerJoinAreAChordHFromIt) {
   const Eigen::Vector3d joint(1.0, 0.02, 0.0);
   const BSplineCurve bend = BSplineFromControlPoints(
       {Eigen::Vector3d::Zero(), {0.6, 0, 0}, {0.98, 0, 0}, joint}, /*degree=*/3);
@@ -280,7 +287,15 @@ TEST(StationSampling, StepsNextToACornerJoinAreNotShortened) {
     }
     return -1.0;
   };
-  EXPECT_GT(gap_before_joint(rule), 0.5 * rule.spacing_mm);
+  // The station before the corner sits a chord h from it, as a G01
+  // vertex sits a move from its corner; so does the one after it.
+  EXPECT_NEAR(gap_before_joint(rule), rule.spacing_mm, 1e-9);
+  const Stations st = CurveStations({bend, leg}, rule);
+  for (std::size_t i = 1; i + 1 < st.points_mm.size(); ++i) {
+    if ((st.points_mm[i] - joint).norm() < 1e-9) {
+      EXPECT_NEAR((st.points_mm[i + 1] - joint).norm(), rule.spacing_mm, 1e-9);
+    }
+  }
   StationRule no_corners = rule;
   no_corners.corner_angle_rad = M_PI;  // no join counts as a corner
   const double pulled_in = gap_before_joint(no_corners);
