@@ -92,6 +92,23 @@ def poly_fit(binary, path, tol, options, work):
             "poly_violations": c["violations"] + c["path_violations"]}
 
 
+# Machine limits that no longer bind: the input then runs at its programmed
+# feed (capped by the machine's max feed) everywhere, its cycle floor.
+UNBOUNDED = ("machine.max_acceleration_mm_per_s2=1e9,machine.max_jerk_mm_per_s3=1e9,"
+             "machine.block_rate_per_s=1e9")
+
+
+def cycle_floor(binary, path, work):
+    """The input program's cycle-time estimate with acceleration, jerk and block rate
+    unbounded: length over feed. A path inside the band is about as long, so
+    1 - floor / cycle_in bounds the gain any fit can give; None when eval fails."""
+    r = subprocess.run([binary, "eval", path, "--figures=false", "--out", work,
+                        "--set", UNBOUNDED], capture_output=True, text=True)
+    if r.returncode != 0:
+        return None
+    return json.load(open(os.path.join(work, "summary.json")))["total"]["cycle_time_s"]
+
+
 def fit(binary, path, tol, options, work):
     out_nc = os.path.join(work, "fitted.nc")
     t0 = time.time()
@@ -156,6 +173,7 @@ def main():
             write_butterfly(path, scale=scale)
         name = os.path.splitext(os.path.basename(path))[0]
         eps = estimate_eps(binary, path)
+        floor = cycle_floor(binary, path, os.path.join(out_dir, "work", name + "_floor"))
         tolerances = [("0.01", 0.01), ("2eps", max(0.01, 2 * eps))]
         if tolerances[1][1] == 0.01:  # 2 eps under the floor: the same fit, once
             tolerances = [("0.01 = 2eps floor", 0.01)]
@@ -167,7 +185,7 @@ def main():
                 if "error" not in r:
                     r.update(poly_fit(binary, path, tol, options, work + "_poly"))
                 r.update({"file": name, "eps_mm": eps, "tol_label": label, "tol_mm": tol,
-                          "method": method})
+                          "method": method, "cycle_floor": floor})
                 rows.append(r)
                 print(name, label, method, r.get("error", ""), file=sys.stderr)
     keys = ["file", "eps_mm", "tol_label", "tol_mm", "method", "spline_share", "line_share",
@@ -175,7 +193,7 @@ def main():
             "output_blocks", "poly_moves_per_block", "poly_blocks", "poly_band_mm",
             "poly_violations", "poly_error", "control_points", "c2_in", "c2_out",
             "c2_out_own_bar", "kmax_in", "kmax_out",
-            "cycle_in", "cycle_out", "points_max_mm", "path_max_mm", "violations", "wall_s",
+            "cycle_in", "cycle_out", "cycle_floor", "points_max_mm", "path_max_mm", "violations", "wall_s",
             "error"]
     with open(os.path.join(out_dir, "quality.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
@@ -207,10 +225,13 @@ def main():
                 "C2 breaks: "
                 "the C2 rule on the stations, the same detector with the same candidate bar "
                 "(the input run's mean |dk/ds|) on both sides; in brackets the output judged "
-                "against its own mean, the paper's rule on that path alone.\n\n")
+                "against its own mean, the paper's rule on that path alone. Cycle floor: the "
+                "input's estimate with acceleration, jerk and block rate unbounded, its length "
+                "at its programmed feed; a path inside the band is about as long, so no fit can "
+                "run faster than that.\n\n")
         f.write("| file | tol (mm) | method | fitted share (lines) | moves in cubics | moves/block BSPLINE / POLY "
                 "| C2 breaks in -> out (own bar) "
-                "| max k in -> out (1/mm) | cycle in -> out (s) | CP | band max a / b (mm) | "
+                "| max k in -> out (1/mm) | cycle in -> out (floor) (s) | CP | band max a / b (mm) | "
                 "fit wall (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             if "error" in r:
@@ -223,12 +244,13 @@ def main():
             if r.get("poly_violations"):
                 poly += " (%d outside)" % r["poly_violations"]
             f.write("| %s | %s | %s | %.0f %% (%.0f %%) | %.0f %% | %.2f / %s | %d -> %d (%d) | %s -> %s | "
-                    "%s -> %s | %d | %s / %s | %.1f |\n" % (
+                    "%s -> %s (%s) | %d | %s / %s | %.1f |\n" % (
                         r["file"], tol, r["method"], 100 * r["spline_share"],
                         100 * r["line_share"], 100 * r["cubic_move_share"],
                         r["moves_per_block"], poly, r["c2_in"], r["c2_out"],
                         r["c2_out_own_bar"], g(r["kmax_in"]),
                         g(r["kmax_out"]), g(r["cycle_in"], 5), g(r["cycle_out"], 5),
+                        g(r["cycle_floor"], 5) if r["cycle_floor"] is not None else "-",
                         r["control_points"], g(r["points_max_mm"]), g(r["path_max_mm"]),
                         r["wall_s"]))
 
