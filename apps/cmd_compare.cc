@@ -62,6 +62,11 @@ Status WriteOutputs(const ComparisonResult& result, const std::string& markdown,
   }
   if (Status s = WriteFileAtomically(directory + "/comparison.md", markdown); !s.ok()) return s;
   std::vector<std::string> plot_args = {directory + "/compare"};
+  // The compared runs as G01, evaluated as every method is judged against.
+  if (Status s = WriteEvaluationOutputs(result.input_evaluation, directory + "/input"); !s.ok()) {
+    return s;
+  }
+  plot_args.push_back("input=" + directory + "/input/points.csv");
   for (const MethodComparison& m : result.methods) {
     if (Status s = WriteEvaluationOutputs(m.evaluation, directory + "/" + m.method); !s.ok()) {
       return s;

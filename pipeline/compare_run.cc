@@ -10,6 +10,7 @@
 #include "base/parallel_for.h"
 #include "pipeline/fit_output.h"
 #include "pipeline/fitter_factory.h"
+#include "pipeline/program_evaluation.h"
 #include "pipeline/run_fit.h"
 
 namespace tpfit {
@@ -79,8 +80,12 @@ ToolPathFitResult FitPlannedRuns(const ToolPath& toolpath, const std::vector<std
 }
 
 // The independent certificate and the evaluation of one method's fit.
+// `compared` holds the compared runs alone, in order (m->fit.runs matches
+// it): the evaluation is `tpfit fit`'s before/after one on those runs, so
+// every method is judged at the input's stations with the input's C2 bar.
 Status CertifyAndEvaluate(const Program& program, const std::vector<std::size_t>& runs,
-                          const FitPipelineOptions& options, MethodComparison* m) {
+                          const ToolPath& compared, const FitPipelineOptions& options,
+                          MethodComparison* m, PathEvaluation* input) {
   // The g1 output at the decimals `tpfit fit` uses by default.
   const int decimals = program.units == LengthUnits::kInch ? 6 : 4;
   SplineDialectOptions dialect;
@@ -88,7 +93,6 @@ Status CertifyAndEvaluate(const Program& program, const std::vector<std::size_t>
     return s;
   }
   m->check = ToleranceCheck{options.tolerance_mm};
-  std::vector<SplinePiece> pieces;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     RunOutput out;
     if (Status s = BuildRunOutput(program, runs[k], m->fit.runs[k], options, dialect, &out);
@@ -96,13 +100,14 @@ Status CertifyAndEvaluate(const Program& program, const std::vector<std::size_t>
       return s;
     }
     MergeToleranceCheck(out.check, &m->check);
-    for (const FittedPiece& p : m->fit.runs[k].pieces) {
-      pieces.push_back({p.curve, p.feed_mm_per_min, k});
-    }
   }
-  m->evaluation = EvaluateSplinePath(pieces, options.EvaluationFor(), options.machine,
-                                     program.toolpath.source_name);
+  // The input side is the same for every method; evaluated again with each
+  // (its cost is small beside the fits), kept from the last.
+  ProgramEvaluation evaluation = EvaluateFittedProgram(
+      compared, m->fit, std::vector<bool>(runs.size(), true), options);
+  m->evaluation = std::move(evaluation.after);
   m->metrics = m->evaluation.total;
+  *input = std::move(evaluation.before);
   return Status::Ok();
 }
 
@@ -166,6 +171,9 @@ Status RunComparison(const Program& program, const FitPipelineOptions& options,
     }
   }
   const std::vector<std::size_t>& runs = result->compared_runs;
+  ToolPath compared;
+  compared.source_name = toolpath.source_name;
+  for (std::size_t r : runs) compared.runs.push_back(toolpath.runs[r]);
 
   // The one preprocessing every method shares.
   const auto t0 = std::chrono::steady_clock::now();
@@ -198,7 +206,11 @@ Status RunComparison(const Program& program, const FitPipelineOptions& options,
     // A failing call repeats identically in every repeat; count one repeat.
     m.failed_fit_calls = fitter.failed_calls() / compare_options.repeats;
     m.failure_messages = fitter.messages();
-    if (Status s = CertifyAndEvaluate(program, runs, options, &m); !s.ok()) return s;
+    if (Status s = CertifyAndEvaluate(program, runs, compared, options, &m,
+                                      &result->input_evaluation);
+        !s.ok()) {
+      return s;
+    }
     result->methods.push_back(std::move(m));
   }
   return Status::Ok();

@@ -4,7 +4,8 @@
 // subsections, smoothing); then, per method, every hard-break span is fitted
 // with that method as the C2 fitter (FitSpan), assembled, written out
 // (BuildRunOutput), certified by the independent tolerance check and
-// evaluated (EvaluateSplinePath), exactly as `tpfit fit` does for one method.
+// evaluated against the same runs of the input (EvaluateFittedProgram: the
+// input's stations and C2 bar), exactly as `tpfit fit` does for one method.
 // A method whose fitter fails on a subsection takes the pipeline's fallback
 // (direct fit, then G1 polyline); its failures are counted, never fatal.
 
@@ -52,8 +53,8 @@ struct MethodComparison {
   std::vector<double> fit_seconds;  // wall time of each repeat (fits + blends)
   double median_fit_seconds = 0.0;
   ToleranceCheck check;          // every original point of the compared runs
-  PathMetrics metrics;           // EvaluateSplinePath of the compared runs' pieces
-  PathEvaluation evaluation;
+  PathMetrics metrics;           // of the compared runs' pieces, judged as `tpfit fit` does
+  PathEvaluation evaluation;     // (EvaluateFittedProgram's `after`)
   // Fitter calls (per repeat; up to two per subsection: smoothed, then
   // direct) whose result the pipeline could not use, and the distinct
   // messages given.
@@ -70,6 +71,9 @@ struct ComparisonResult {
   std::size_t input_points = 0;            // over compared runs
   std::size_t subsections = 0;             // the shared subsections
   double preprocess_seconds = 0.0;         // the one shared preprocessing, wall
+  // The compared runs as G01 (EvaluateFittedProgram's `before`): every
+  // method's evaluation uses its station spacing, CAM tolerance and C2 bars.
+  PathEvaluation input_evaluation;
   std::vector<MethodComparison> methods;   // in the order asked
 };
 

@@ -65,6 +65,17 @@ const std::vector<Column>& Columns() {
        [](const auto&, const auto& m) { return Num(m.fit.totals.max_g2_tangent_angle_rad); }},
       {"knot_c2_breaks", [](const auto&, const auto& m) { return Count(m.metrics.num_knot_c2_breaks); }},
       {"cycle_time_s", [](const auto&, const auto& m) { return Num(m.metrics.cycle_time_s); }},
+      {"c2_discontinuities",
+       [](const auto&, const auto& m) { return Count(m.metrics.num_c2_discontinuities); }},
+      {"c2_discontinuities_own_bar",
+       [](const auto&, const auto& m) { return Count(m.metrics.num_c2_discontinuities_own_bar); }},
+      // The same runs as G01, the same on every row: what each method improves on.
+      {"input_c2_discontinuities",
+       [](const auto& r, const auto&) { return Count(r.input_evaluation.total.num_c2_discontinuities); }},
+      {"input_max_curvature_per_mm",
+       [](const auto& r, const auto&) { return Num(r.input_evaluation.total.max_curvature_per_mm); }},
+      {"input_cycle_time_s",
+       [](const auto& r, const auto&) { return Num(r.input_evaluation.total.cycle_time_s); }},
   };
   return columns;
 }
@@ -116,9 +127,15 @@ std::string ComparisonMarkdown(const ComparisonResult& result, double tolerance_
   }
   md += header + "\n" + rule + "\n";
   for (const MethodComparison& m : result.methods) md += "| " + Row(result, m, " | ") + " |\n";
+  const PathMetrics& in = result.input_evaluation.total;
+  md += "\nThe input, the same runs as G01: C2 discontinuities " +
+        Count(in.num_c2_discontinuities) + ", max curvature " + Num(in.max_curvature_per_mm) +
+        " 1/mm, cycle time " + Num(in.cycle_time_s) + " s (the input_* columns).\n";
   md += "\nDeviations: independent check of every original point against the written g1 "
-        "output. Curvature metrics: EvaluateSplinePath on the fitted pieces. Fit time: "
-        "median wall time of the span fits + blends over the repeats.\n";
+        "output. Curvature metrics: the fitted pieces evaluated as `tpfit fit` evaluates its "
+        "output, at the input's stations, with the input run's C2 candidate bar "
+        "(c2_discontinuities; against the method's own bar: c2_discontinuities_own_bar). Fit "
+        "time: median wall time of the span fits + blends over the repeats.\n";
   for (const MethodComparison& m : result.methods) {
     if (m.failure_messages.empty()) continue;
     md += "\nFailures of " + m.method + " (" + Count(m.failed_fit_calls) +

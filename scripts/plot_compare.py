@@ -4,7 +4,7 @@
 usage: plot_compare.py OUT_PREFIX METHOD=POINTS_CSV [METHOD=POINTS_CSV ...]
 
 Each POINTS_CSV is the per-station table the evaluation wrote for one
-method's fitted path. Writes OUT_PREFIX_curvature.png/.svg (curvature along
+method's fitted path, or for the compared runs of the input (named input). Writes OUT_PREFIX_curvature.png/.svg (curvature along
 arc length, every method overlaid) and OUT_PREFIX_topview.png/.svg (a top
 view of each method's path coloured by curvature, one shared log scale).
 """

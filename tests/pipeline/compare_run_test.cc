@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 
+#include "evaluation/features.h"
 #include "io/gcode_reader.h"
 #include "pipeline/compare_table.h"
 #include "solvers/ceres_curve_fitter.h"
@@ -105,6 +107,47 @@ TEST(CompareRun, EveryMethodAndRepeatSeesTheSamePoints) {
   // Both traverse the same path: lengths agree to the tolerance scale.
   EXPECT_NEAR(result.methods[0].metrics.length_mm, result.methods[1].metrics.length_mm,
               0.01 * result.methods[0].metrics.length_mm);
+}
+
+// Like `tpfit fit`: the input side is the compared runs as G01, and each
+// method's runs are judged with the C2 candidate bar of the same input run
+// (not their own mean), so a C2 count means the same on both sides.
+TEST(CompareRun, EveryMethodIsJudgedByTheInputRunsOwnC2Bar) {
+  const Program program = SmallContour();
+  const FitPipelineOptions options = Options();
+  CompareOptions compare;
+  compare.repeats = 1;
+  std::vector<CompareMethod> methods;
+  ASSERT_TRUE(MakeCompareMethods({"ceres", "occ-bsc"}, options, &methods).ok());
+  ComparisonResult result;
+  ASSERT_TRUE(RunComparison(program, options, compare, methods, &result).ok());
+  const PathEvaluation& input = result.input_evaluation;
+  ASSERT_EQ(input.runs.size(), result.compared_runs.size());
+  std::size_t input_points = 0;
+  for (std::size_t k = 0; k < input.runs.size(); ++k) {
+    EXPECT_EQ(input.runs[k].run_index, k);
+    input_points += program.toolpath.runs[result.compared_runs[k]].points_mm.size();
+  }
+  EXPECT_EQ(input_points, result.input_points);
+  // Runs where a method's own mean differs from the input's bar: there the
+  // shared bar is what the count was judged by.
+  std::size_t own_bar_differs = 0;
+  for (const MethodComparison& m : result.methods) {
+    ASSERT_EQ(m.evaluation.runs.size(), input.runs.size()) << m.method;
+    EXPECT_DOUBLE_EQ(m.evaluation.station_spacing_mm, input.station_spacing_mm) << m.method;
+    for (std::size_t k = 0; k < input.runs.size(); ++k) {
+      const double bar = input.runs[k].c2_candidate_bar_per_mm2;
+      ASSERT_TRUE(std::isfinite(bar)) << k;
+      EXPECT_DOUBLE_EQ(m.evaluation.runs[k].c2_candidate_bar_per_mm2, bar) << m.method << " " << k;
+      const double own = C2CandidateBar(m.evaluation.runs[k].samples.dkds_per_mm2);
+      if (std::abs(own - bar) > 1e-9 * std::max(1.0, bar)) ++own_bar_differs;
+    }
+  }
+  EXPECT_GT(own_bar_differs, 0u);
+  const std::string md = ComparisonMarkdown(result, kToleranceMm, "test");
+  EXPECT_NE(md.find("The input, the same runs as G01: C2 discontinuities " +
+                    std::to_string(input.total.num_c2_discontinuities)),
+            std::string::npos);
 }
 
 TEST(CompareRun, MaxRunsComparesOnlyTheSlice) {
