@@ -330,9 +330,13 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
   t->push_back(Bool(KEY_FIELD(span.tangent_to_polyline),
                     "span method: a half fitted beside a half kept as G1 is re-fitted to meet "
                     "it tangent, or kept as G1 too"));
-  t->push_back(Bool(KEY_FIELD(span.corner_leg_tangents),
-                    "span method: a span's ends leave along the input's first and last moves "
-                    "(false: a least-squares tangent of its end points)"));
+  t->push_back(Choice(KEY_FIELD(span.end_tangents),
+                      {SpanEndTangent::kLeastSquares, SpanEndTangent::kCornerLegs,
+                       SpanEndTangent::kLegsWhereSharper},
+                      SpanEndTangentName,
+                      "span method: a span's ends leave along least_squares tangents of their "
+                      "points, the input's first and last moves (legs), or the legs where a "
+                      "least-squares tangent would turn a corner sharper (legs_where_sharper)"));
   t->push_back(Bool(KEY_FIELD(span.kinked_joint_to_g1),
                     "span method: a cubic that cannot meet its G1 neighbour tangent is kept as "
                     "G1 too (false: kept kinked, counted)"));

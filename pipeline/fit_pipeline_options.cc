@@ -76,6 +76,18 @@ const char* FitMethodName(FitMethod m) {
   return "?";
 }
 
+const char* SpanEndTangentName(SpanEndTangent t) {
+  switch (t) {
+    case SpanEndTangent::kLeastSquares:
+      return "least_squares";
+    case SpanEndTangent::kCornerLegs:
+      return "legs";
+    case SpanEndTangent::kLegsWhereSharper:
+      return "legs_where_sharper";
+  }
+  return "?";
+}
+
 bool ParseFitMethod(const std::string& name, FitMethod* out) {
   for (FitMethod m : {FitMethod::kPaper, FitMethod::kSpan}) {
     if (name == FitMethodName(m)) {

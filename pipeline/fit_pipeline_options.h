@@ -62,6 +62,23 @@ bool ParseFitMethod(const std::string& name, FitMethod* out);
 
 CeresCurveFitterOptions DefaultSpanC2FitOptions();
 
+// The tangent a span's end leaves along (span_fit.cc FitWholeSpan).
+enum class SpanEndTangent {
+  // The least-squares tangent of the span's first or last
+  // soft_break_tangent_window points (until 2026-12-24). It estimates the
+  // tangent some points in, so it may turn a corner sharper than the input
+  // does: 264 of mb31's 396 cubic-cubic corners at 0.01 mm.
+  kLeastSquares,
+  // The input's own first or last move, the corner's leg: the output turns
+  // every corner by the input's angle, and a run end leaves along its chord.
+  kCornerLegs,
+  // The least-squares tangent, or the leg at a corner where the former
+  // would turn sharper than the input's legs do: no corner is turned
+  // sharper, and the rest keep the better estimate.
+  kLegsWhereSharper,
+};
+const char* SpanEndTangentName(SpanEndTangent t);
+
 struct SpanMethodOptions {
   CornerBreakOptions corners;
   // A span whose fit misses is halved at most this many levels deep before
@@ -113,11 +130,12 @@ struct SpanMethodOptions {
   // when that fit fails (span_fit.cc MeetPolylinesTangent). Without it the
   // joint is a kink between the cut's estimated tangent and that move.
   bool tangent_to_polyline = true;
-  // A span's ends (corners or run ends) leave along the input's own first
-  // and last moves, the corner's legs, so the output turns at a corner as
-  // the input does; false: along the least-squares tangent of its first
-  // soft_break_tangent_window points, which may turn the corner sharper.
-  bool corner_leg_tangents = true;
+  // How a span's ends (corners or run ends) are directed; where a fit along
+  // them fails, the end is left free. Measured at 2 eps, sinumerik blocks,
+  // least squares / legs / legs where sharper: lhchips 3.05 / 2.99 / 3.02
+  // moves per block, flower 2.81 / 3.22 / 3.03; mb31 at 0.01 mm cycle
+  // 1216.09 / 1215.18 / 1215.04 s (input 1215.21).
+  SpanEndTangent end_tangents = SpanEndTangent::kLegsWhereSharper;
   // A joint whose directions differ by at most this (rad) counts as tangent
   // already and is not re-fitted. 1e-3 rad: a kink of 0.06 deg.
   double polyline_joint_angle_rad = 1e-3;

@@ -11,6 +11,7 @@
 #include "pipeline/band_fit.h"
 #include "pipeline/blend_stage.h"
 #include "pipeline/corner_breaks.h"
+#include "pipeline/hbp_three_point_arc.h"
 #include "pipeline/path_tangent.h"
 #include "pipeline/subsection_fit.h"
 
@@ -418,25 +419,43 @@ SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
   RangeFitter f{plan, options, fitter, span.feed_mm_per_min, &out, span.first_point,
                 span.last_point, {}};
   // One-sided tangents at the span's ends (from its own points only): a
-  // free cubic end with nothing to fair it curls within the band. With
-  // span.corner_leg_tangents the corner's legs, the span's first and last
-  // moves, else the least-squares tangent of its end points; where a fit
-  // along them fails, none (FitRange).
+  // free cubic end with nothing to fair it curls within the band. Which
+  // tangent: span.end_tangents; where a fit along them fails, none
+  // (FitRange).
   std::optional<Eigen::Vector3d> start, end;
   const std::size_t a = span.first_point, b = span.last_point;
   const std::vector<Eigen::Vector3d>& all = plan.pre.reduced_points;
-  if (options.span.corner_leg_tangents && b - a >= 2) {
-    const Eigen::Vector3d ts = all[a + 1] - all[a];
-    const Eigen::Vector3d te = all[b] - all[b - 1];
-    if (ts.squaredNorm() > 0.0) start = ts.normalized();
-    if (te.squaredNorm() > 0.0) end = te.normalized();
+  const SpanEndTangent rule = options.span.end_tangents;
+  const auto unit = [](const Eigen::Vector3d& v) -> std::optional<Eigen::Vector3d> {
+    if (!(v.squaredNorm() > 0.0)) return std::nullopt;
+    return v.normalized();
+  };
+  if (rule == SpanEndTangent::kCornerLegs) {
+    if (b - a >= 2) {
+      start = unit(all[a + 1] - all[a]);
+      end = unit(all[b] - all[b - 1]);
+    }
   } else if (b - a >= 3 && options.soft_break_tangent_window > 0) {
     const std::vector<Eigen::Vector3d> points(all.begin() + a, all.begin() + b + 1);
     const int w = options.soft_break_tangent_window;
-    const Eigen::Vector3d ts = LeastSquaresTangent(points, 0, w);
+    const Eigen::Vector3d ts = LeastSquaresTangent(points, 0, w);  // unit, or zero
     const Eigen::Vector3d te = LeastSquaresTangent(points, points.size() - 1, w);
     if (ts.squaredNorm() > 0.0) start = ts;
     if (te.squaredNorm() > 0.0) end = te;
+    if (rule == SpanEndTangent::kLegsWhereSharper) {
+      // At a corner (not a run end), the leg where the estimate would turn
+      // away from the move on the corner's other side more than it does.
+      const std::optional<Eigen::Vector3d> leg_start = unit(all[a + 1] - all[a]);
+      const std::optional<Eigen::Vector3d> leg_end = unit(all[b] - all[b - 1]);
+      if (a > 0 && start && leg_start) {
+        const Eigen::Vector3d before = all[a] - all[a - 1];
+        if (AngleBetween(before, *start) > AngleBetween(before, *leg_start)) start = leg_start;
+      }
+      if (b + 1 < all.size() && end && leg_end) {
+        const Eigen::Vector3d after = all[b + 1] - all[b];
+        if (AngleBetween(*end, after) > AngleBetween(*leg_end, after)) end = leg_end;
+      }
+    }
   }
   f.FitRange(a, b, start, end, 0);
   if (options.span.tangent_to_polyline) f.MeetPolylinesTangent();

@@ -2,6 +2,7 @@
 // with far fewer control points than points, inside the band both ways; the
 // paper method stays selectable and keeps its subsections.
 
+#include <Eigen/Geometry>
 #include <glog/logging.h>
 #include <gtest/gtest.h>
 
@@ -218,8 +219,8 @@ TEST(SpanMethod, AFreeEndMayTurnIntoItsCornerAsSharplyAsTheInput) {
     o.tolerance_mm = 0.01;
     o.span.corner_zone_segments = zone;
     // Span ends along their least-squares tangents, free where that fails:
-    // the corner legs' tangents (the default) leave no end free here.
-    o.span.corner_leg_tangents = false;
+    // the corner legs' tangents leave no end free here.
+    o.span.end_tangents = SpanEndTangent::kLeastSquares;
     // The zone alone: no second ratio below the run's sharpest vertex, and
     // no deeper halving of the too-sharp pieces next to the corner.
     o.span.max_curvature_ratio_below_run_max = o.span.max_curvature_ratio;
@@ -244,39 +245,74 @@ TEST(SpanMethod, AFreeEndMayTurnIntoItsCornerAsSharplyAsTheInput) {
   ExpectInsideAndNoSharperThanTheInput(run, with, 0.01);
 }
 
-// A corner is met as the input meets it: the spans either side leave along
-// the corner's own legs, so the output turns there by the input's angle (a
-// sharper turn is a slower corner, and a gentler one cuts it). Along
-// least-squares tangents of the end points it turns by another angle.
-TEST(SpanMethod, ACornerIsTurnedByTheInputsOwnAngle) {
-  const G1Run run = ButterflyCornerRun(110, 40);
-  constexpr std::size_t kCorner = 110;
+// The output's turning angle at the joint of the pieces that meet at input
+// point `corner`, with the span ends directed by `rule`.
+double OutputTurnAt(const G1Run& run, std::size_t corner, SpanEndTangent rule) {
+  FitPipelineOptions o;
+  o.tolerance_mm = 0.01;
+  o.span.end_tangents = rule;
+  const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+  const RunFitResult fit = FitRun(run, o, *fitter);
+  ExpectInsideAndNoSharperThanTheInput(run, fit, 0.01);
+  for (std::size_t i = 0; i + 1 < fit.pieces.size(); ++i) {
+    if (fit.pieces[i].last_point != corner) continue;
+    const BSplineCurve& in = fit.pieces[i].curve;
+    const BSplineCurve& out = fit.pieces[i + 1].curve;
+    Eigen::Vector3d din[2], dout[2];
+    in.EvaluateDerivatives(in.EndParameter(), 1, din);
+    out.EvaluateDerivatives(out.StartParameter(), 1, dout);
+    EXPECT_TRUE(in.degree == 3 || out.degree == 3) << "both sides kept as G1";
+    return std::acos(std::clamp(din[1].normalized().dot(dout[1].normalized()), -1.0, 1.0));
+  }
+  ADD_FAILURE() << "no joint at the corner";
+  return 0.0;
+}
+
+double InputTurnAt(const G1Run& run, std::size_t corner) {
   const std::vector<Eigen::Vector3d>& p = run.points_mm;
-  const double input_turn =
-      std::acos((p[kCorner] - p[kCorner - 1]).normalized().dot((p[kCorner + 1] - p[kCorner]).normalized()));
-  const auto output_turn = [&](bool legs) {
-    FitPipelineOptions o;
-    o.tolerance_mm = 0.01;
-    o.span.corner_leg_tangents = legs;
-    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
-    const RunFitResult fit = FitRun(run, o, *fitter);
-    ExpectInsideAndNoSharperThanTheInput(run, fit, 0.01);
-    for (std::size_t i = 0; i + 1 < fit.pieces.size(); ++i) {
-      if (fit.pieces[i].last_point != kCorner) continue;
-      const BSplineCurve& in = fit.pieces[i].curve;
-      const BSplineCurve& out = fit.pieces[i + 1].curve;
-      Eigen::Vector3d din[2], dout[2];
-      in.EvaluateDerivatives(in.EndParameter(), 1, din);
-      out.EvaluateDerivatives(out.StartParameter(), 1, dout);
-      EXPECT_TRUE(in.degree == 3 || out.degree == 3) << "both sides kept as G1";
-      return std::acos(std::clamp(din[1].normalized().dot(dout[1].normalized()), -1.0, 1.0));
-    }
-    ADD_FAILURE() << "no joint at the corner";
-    return 0.0;
+  return std::acos(
+      (p[corner] - p[corner - 1]).normalized().dot((p[corner + 1] - p[corner]).normalized()));
+}
+
+// Two clockwise arcs (radius 3 mm, chords of 0.15 mm) meeting at a 60
+// degree left turn: each chord beside the corner is rotated by half its
+// turning angle towards the other side, so the input turns 60 deg less one
+// chord's turning (0.05 rad), while the arcs' own tangents turn the full 60.
+G1Run ArcsMeetingAtACorner(std::size_t points_per_side) {
+  constexpr double kRadius = 3.0, kChord = 0.15, kTurn = M_PI / 3.0;
+  const auto arc = [&](double s) {
+    return Eigen::Vector3d(kRadius * std::sin(s / kRadius), kRadius * (std::cos(s / kRadius) - 1.0),
+                           0.0);
   };
-  ASSERT_GT(input_turn, 1.0);  // 66 degrees
-  EXPECT_NEAR(output_turn(true), input_turn, 1e-6);
-  EXPECT_GT(std::abs(output_turn(false) - input_turn), 1e-3);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(kTurn, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  G1Run run;
+  const int n = static_cast<int>(points_per_side);
+  for (int i = -n; i <= 0; ++i) run.points_mm.push_back(arc(i * kChord));
+  for (int i = 1; i <= n; ++i) run.points_mm.push_back(turn * arc(i * kChord));
+  run.feed_mm_per_min.assign(run.points_mm.size() - 1, 1000.0);
+  return run;
+}
+
+// A corner is met as the input meets it or more gently (a sharper turn is a
+// slower corner). Along the corner's own legs the output turns by the
+// input's angle. Least-squares tangents of the end points estimate the
+// curve's own tangents: gentler than the input at the butterfly's corner
+// (one side of it kept as G1), sharper between the two arcs (both cubic);
+// legs_where_sharper turns neither sharper than the input.
+TEST(SpanMethod, ACornerIsTurnedNoSharperThanTheInputTurnsIt) {
+  const G1Run butterfly = ButterflyCornerRun(110, 40);
+  const double butterfly_turn = InputTurnAt(butterfly, 110);
+  ASSERT_GT(butterfly_turn, 1.0);  // 66 degrees
+  EXPECT_NEAR(OutputTurnAt(butterfly, 110, SpanEndTangent::kCornerLegs), butterfly_turn, 1e-6);
+  EXPECT_LT(OutputTurnAt(butterfly, 110, SpanEndTangent::kLeastSquares), butterfly_turn - 1e-3);
+  EXPECT_LE(OutputTurnAt(butterfly, 110, SpanEndTangent::kLegsWhereSharper), butterfly_turn + 1e-6);
+
+  const G1Run arcs = ArcsMeetingAtACorner(40);
+  const double arcs_turn = InputTurnAt(arcs, 40);
+  EXPECT_NEAR(arcs_turn, M_PI / 3.0 - 0.05, 1e-3);
+  EXPECT_NEAR(OutputTurnAt(arcs, 40, SpanEndTangent::kCornerLegs), arcs_turn, 1e-6);
+  EXPECT_GT(OutputTurnAt(arcs, 40, SpanEndTangent::kLeastSquares), arcs_turn + 0.02);
+  EXPECT_NEAR(OutputTurnAt(arcs, 40, SpanEndTangent::kLegsWhereSharper), arcs_turn, 1e-6);
 }
 
 // A span fit sharper than 3 x its own points is accepted up to 5 x while it
@@ -399,8 +435,8 @@ TEST(SpanMethod, NoFittedPieceRunsBackwardsInsideTheBand) {
       o.spline_output = true;
       o.span.reject_backtracking = reject;
       // Span ends along their least-squares tangents, as when the loop was
-      // found: along the corner legs (the default) no fit loops here.
-      o.span.corner_leg_tangents = false;
+      // found: along the corner legs no fit loops here.
+      o.span.end_tangents = SpanEndTangent::kLeastSquares;
       UsePointDistanceRefitsWithoutFairing(&o);
       // The curvature ceiling also rejects most loops (they turn sharply):
       // lifted here, so that the backtracking check alone stands guard.
