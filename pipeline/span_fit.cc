@@ -413,16 +413,23 @@ std::vector<RunPlan::Span> PlanCornerSpans(const PreprocessedRun& pre, const G1R
   return spans;
 }
 
-SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
-                           const FitPipelineOptions& options, const CurveFitter& fitter) {
-  SpanFitResult out;
-  RangeFitter f{plan, options, fitter, span.feed_mm_per_min, &out, span.first_point,
-                span.last_point, {}};
-  // One-sided tangents at the span's ends (from its own points only): a
-  // free cubic end with nothing to fair it curls within the band. Which
-  // tangent: span.end_tangents; where a fit along them fails, none
-  // (FitRange).
-  std::optional<Eigen::Vector3d> start, end;
+namespace {
+
+// A span of at least two moves runs from point `at` (starts_there) or to
+// it; false for a single move, which stays that move.
+bool MultiMoveSpanAt(const RunPlan& plan, std::size_t at, bool starts_there) {
+  const auto key = [&](const RunPlan::Span& o) { return starts_there ? o.first_point : o.last_point; };
+  const auto it = std::lower_bound(plan.spans.begin(), plan.spans.end(), at,
+                                   [&](const RunPlan::Span& o, std::size_t p) { return key(o) < p; });
+  return it != plan.spans.end() && key(*it) == at && it->last_point - it->first_point >= 2;
+}
+
+// One-sided tangents at the span's ends (from its own points only): a free
+// cubic end with nothing to fair it curls within the band. Which tangent:
+// span.end_tangents. Unset where there is none to give.
+void SpanEndTangents(const RunPlan& plan, const RunPlan::Span& span,
+                     const FitPipelineOptions& options, std::optional<Eigen::Vector3d>* start,
+                     std::optional<Eigen::Vector3d>* end) {
   const std::size_t a = span.first_point, b = span.last_point;
   const std::vector<Eigen::Vector3d>& all = plan.pre.reduced_points;
   const SpanEndTangent rule = options.span.end_tangents;
@@ -432,31 +439,48 @@ SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
   };
   if (rule == SpanEndTangent::kCornerLegs) {
     if (b - a >= 2) {
-      start = unit(all[a + 1] - all[a]);
-      end = unit(all[b] - all[b - 1]);
+      *start = unit(all[a + 1] - all[a]);
+      *end = unit(all[b] - all[b - 1]);
     }
-  } else if (b - a >= 3 && options.soft_break_tangent_window > 0) {
-    const std::vector<Eigen::Vector3d> points(all.begin() + a, all.begin() + b + 1);
-    const int w = options.soft_break_tangent_window;
-    const Eigen::Vector3d ts = LeastSquaresTangent(points, 0, w);  // unit, or zero
-    const Eigen::Vector3d te = LeastSquaresTangent(points, points.size() - 1, w);
-    if (ts.squaredNorm() > 0.0) start = ts;
-    if (te.squaredNorm() > 0.0) end = te;
-    if (rule == SpanEndTangent::kLegsWhereSharper) {
-      // At a corner (not a run end), the leg where the estimate would turn
-      // away from the move on the corner's other side more than it does.
-      const std::optional<Eigen::Vector3d> leg_start = unit(all[a + 1] - all[a]);
-      const std::optional<Eigen::Vector3d> leg_end = unit(all[b] - all[b - 1]);
-      if (a > 0 && start && leg_start) {
-        const Eigen::Vector3d before = all[a] - all[a - 1];
-        if (AngleBetween(before, *start) > AngleBetween(before, *leg_start)) start = leg_start;
-      }
-      if (b + 1 < all.size() && end && leg_end) {
-        const Eigen::Vector3d after = all[b + 1] - all[b];
-        if (AngleBetween(*end, after) > AngleBetween(*leg_end, after)) end = leg_end;
-      }
-    }
+    return;
   }
+  if (b - a < 3 || options.soft_break_tangent_window <= 0) return;
+  const std::vector<Eigen::Vector3d> points(all.begin() + a, all.begin() + b + 1);
+  const int w = options.soft_break_tangent_window;
+  const Eigen::Vector3d ts = LeastSquaresTangent(points, 0, w);  // unit, or zero
+  const Eigen::Vector3d te = LeastSquaresTangent(points, points.size() - 1, w);
+  if (ts.squaredNorm() > 0.0) *start = ts;
+  if (te.squaredNorm() > 0.0) *end = te;
+  if (rule != SpanEndTangent::kLegsWhereSharper) return;
+  // At a corner (not a run end), the leg where the estimate would turn away
+  // from the move on the corner's other side more than the leg does. A
+  // corner beside a single move, which stays that move, is met along it by
+  // the tangent_to_polyline refit instead; a leg there only makes the first
+  // fit turn harder (the 2,575-point butterfly at 0.01 mm: 456 control
+  // points with legs there too, 399 without).
+  const std::optional<Eigen::Vector3d> leg_start = unit(all[a + 1] - all[a]);
+  const std::optional<Eigen::Vector3d> leg_end = unit(all[b] - all[b - 1]);
+  if (a > 0 && *start && leg_start && MultiMoveSpanAt(plan, a, /*starts_there=*/false)) {
+    const Eigen::Vector3d before = all[a] - all[a - 1];
+    if (AngleBetween(before, **start) > AngleBetween(before, *leg_start)) *start = leg_start;
+  }
+  if (b + 1 < all.size() && *end && leg_end && MultiMoveSpanAt(plan, b, /*starts_there=*/true)) {
+    const Eigen::Vector3d after = all[b + 1] - all[b];
+    if (AngleBetween(**end, after) > AngleBetween(*leg_end, after)) *end = leg_end;
+  }
+}
+
+}  // namespace
+
+SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
+                           const FitPipelineOptions& options, const CurveFitter& fitter) {
+  SpanFitResult out;
+  RangeFitter f{plan, options, fitter, span.feed_mm_per_min, &out, span.first_point,
+                span.last_point, {}};
+  // Where a fit along the end tangents fails, none (FitRange).
+  std::optional<Eigen::Vector3d> start, end;
+  SpanEndTangents(plan, span, options, &start, &end);
+  const std::size_t a = span.first_point, b = span.last_point;
   f.FitRange(a, b, start, end, 0);
   if (options.span.tangent_to_polyline) f.MeetPolylinesTangent();
   return out;
