@@ -337,6 +337,9 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
                       "span method: a span's ends leave along least_squares tangents of their "
                       "points, the input's first and last moves (legs), or the legs where a "
                       "least-squares tangent would turn a corner sharper (legs_where_sharper)"));
+  t->push_back(Double(KEY_FIELD(span.leg_min_neighbour_move_ratio), Closed(0, kBig),
+                      "span method, legs_where_sharper: no leg beside a single move shorter than "
+                      "this times the leg"));
   t->push_back(Bool(KEY_FIELD(span.kinked_joint_to_g1),
                     "span method: a cubic that cannot meet its G1 neighbour tangent is kept as "
                     "G1 too (false: kept kinked, counted)"));

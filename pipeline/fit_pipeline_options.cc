@@ -119,6 +119,10 @@ bool SpanMethodOptions::IsValid(std::string* why) const {
     if (why != nullptr) *why = "span.polyline_joint_angle_rad must be in [0, 3.2]";
     return false;
   }
+  if (!(leg_min_neighbour_move_ratio >= 0.0) || !std::isfinite(leg_min_neighbour_move_ratio)) {
+    if (why != nullptr) *why = "span.leg_min_neighbour_move_ratio must be a number >= 0";
+    return false;
+  }
   // Messages name the option keys: span.corners.*, span.c2_fit.*.
   if (!corners.IsValid(why)) {
     if (why != nullptr) *why = "span." + *why;

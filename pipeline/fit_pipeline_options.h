@@ -136,6 +136,12 @@ struct SpanMethodOptions {
   // moves per block, flower 2.81 / 3.22 / 3.03; mb31 at 0.01 mm cycle
   // 1216.09 / 1215.18 / 1215.04 s (input 1215.21).
   SpanEndTangent end_tangents = SpanEndTangent::kLegsWhereSharper;
+  // legs_where_sharper: no leg beside a single move shorter than this times
+  // the leg (a micro move at a cusp, met along itself by tangent_to_polyline).
+  // The 2,575-point butterfly at 0.01 mm: 456 control points with legs
+  // there (0), 390 at 0.5; mb31 (its single moves as long as its legs) is
+  // the same either way.
+  double leg_min_neighbour_move_ratio = 0.5;
   // A joint whose directions differ by at most this (rad) counts as tangent
   // already and is not re-fitted. 1e-3 rad: a kink of 0.06 deg.
   double polyline_joint_angle_rad = 1e-3;

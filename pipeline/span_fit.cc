@@ -415,13 +415,21 @@ std::vector<RunPlan::Span> PlanCornerSpans(const PreprocessedRun& pre, const G1R
 
 namespace {
 
-// A span of at least two moves runs from point `at` (starts_there) or to
-// it; false for a single move, which stays that move.
-bool MultiMoveSpanAt(const RunPlan& plan, std::size_t at, bool starts_there) {
+// Whether the corner at point `at`, between the span `leg` belongs to and
+// the span that starts (starts_there) or ends there, may take the leg: not
+// beside a single move much shorter than the leg (a micro move at a cusp,
+// kept as that move and met by the tangent_to_polyline refit; a leg there
+// only makes the first fit turn harder).
+bool CornerMayTakeLeg(const RunPlan& plan, std::size_t at, bool starts_there, double leg_mm,
+                      double min_neighbour_move_ratio) {
   const auto key = [&](const RunPlan::Span& o) { return starts_there ? o.first_point : o.last_point; };
   const auto it = std::lower_bound(plan.spans.begin(), plan.spans.end(), at,
                                    [&](const RunPlan::Span& o, std::size_t p) { return key(o) < p; });
-  return it != plan.spans.end() && key(*it) == at && it->last_point - it->first_point >= 2;
+  if (it == plan.spans.end() || key(*it) != at) return false;
+  if (it->last_point - it->first_point >= 2) return true;
+  const std::vector<Eigen::Vector3d>& all = plan.pre.reduced_points;
+  const double single_move_mm = (all[it->last_point] - all[it->first_point]).norm();
+  return single_move_mm >= min_neighbour_move_ratio * leg_mm;
 }
 
 // One-sided tangents at the span's ends (from its own points only): a free
@@ -453,18 +461,17 @@ void SpanEndTangents(const RunPlan& plan, const RunPlan::Span& span,
   if (te.squaredNorm() > 0.0) *end = te;
   if (rule != SpanEndTangent::kLegsWhereSharper) return;
   // At a corner (not a run end), the leg where the estimate would turn away
-  // from the move on the corner's other side more than the leg does. A
-  // corner beside a single move, which stays that move, is met along it by
-  // the tangent_to_polyline refit instead; a leg there only makes the first
-  // fit turn harder (the 2,575-point butterfly at 0.01 mm: 456 control
-  // points with legs there too, 399 without).
+  // from the move on the corner's other side more than the leg does.
+  const double ratio = options.span.leg_min_neighbour_move_ratio;
   const std::optional<Eigen::Vector3d> leg_start = unit(all[a + 1] - all[a]);
   const std::optional<Eigen::Vector3d> leg_end = unit(all[b] - all[b - 1]);
-  if (a > 0 && *start && leg_start && MultiMoveSpanAt(plan, a, /*starts_there=*/false)) {
+  if (a > 0 && *start && leg_start &&
+      CornerMayTakeLeg(plan, a, /*starts_there=*/false, (all[a + 1] - all[a]).norm(), ratio)) {
     const Eigen::Vector3d before = all[a] - all[a - 1];
     if (AngleBetween(before, **start) > AngleBetween(before, *leg_start)) *start = leg_start;
   }
-  if (b + 1 < all.size() && *end && leg_end && MultiMoveSpanAt(plan, b, /*starts_there=*/true)) {
+  if (b + 1 < all.size() && *end && leg_end &&
+      CornerMayTakeLeg(plan, b, /*starts_there=*/true, (all[b] - all[b - 1]).norm(), ratio)) {
     const Eigen::Vector3d after = all[b + 1] - all[b];
     if (AngleBetween(**end, after) > AngleBetween(*leg_end, after)) *end = leg_end;
   }
