@@ -100,8 +100,8 @@ UNBOUNDED = ("machine.max_acceleration_mm_per_s2=1e9,machine.max_jerk_mm_per_s3=
 
 def cycle_floor(binary, path, work):
     """The input program's cycle-time estimate with acceleration, jerk and block rate
-    unbounded: length over feed. A path inside the band is about as long, so
-    1 - floor / cycle_in bounds the gain any fit can give; None when eval fails."""
+    unbounded: length over feed. Beyond 1 - floor / cycle_in a fit gains only by a
+    shorter path (corners cut inside a wide band); None when eval fails."""
     r = subprocess.run([binary, "eval", path, "--figures=false", "--out", work,
                         "--set", UNBOUNDED], capture_output=True, text=True)
     if r.returncode != 0:
@@ -227,8 +227,8 @@ def main():
                 "(the input run's mean |dk/ds|) on both sides; in brackets the output judged "
                 "against its own mean, the paper's rule on that path alone. Cycle floor: the "
                 "input's estimate with acceleration, jerk and block rate unbounded, its length "
-                "at its programmed feed; a path inside the band is about as long, so no fit can "
-                "run faster than that.\n\n")
+                "at its programmed feed; a fit runs faster than that only by a shorter path "
+                "(corners cut inside a wide band).\n\n")
         f.write("| file | tol (mm) | method | fitted share (lines) | moves in cubics | moves/block BSPLINE / POLY "
                 "| C2 breaks in -> out (own bar) "
                 "| max k in -> out (1/mm) | cycle in -> out (floor) (s) | CP | band max a / b (mm) | "
