@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The fit-quality table (README, "Fit quality"): every method on the raster and
+# The fit-quality table (linked from the README's quick start): every method on the raster and
 # surface files of data/gcode and a generated butterfly, at 0.01 mm and at
 # twice each file's own CAM chordal tolerance, sinumerik dialect; writes
 # results/quality/quality.{md,csv}. Builds the Release binary first.
