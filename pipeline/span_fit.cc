@@ -432,9 +432,10 @@ bool CornerMayTakeLeg(const RunPlan& plan, std::size_t at, bool starts_there, do
   return single_move_mm >= min_neighbour_move_ratio * leg_mm;
 }
 
+}  // namespace
+
 // One-sided tangents at the span's ends (from its own points only): a free
-// cubic end with nothing to fair it curls within the band. Which tangent:
-// span.end_tangents. Unset where there is none to give.
+// cubic end with nothing to fair it curls within the band.
 void SpanEndTangents(const RunPlan& plan, const RunPlan::Span& span,
                      const FitPipelineOptions& options, std::optional<Eigen::Vector3d>* start,
                      std::optional<Eigen::Vector3d>* end) {
@@ -476,8 +477,6 @@ void SpanEndTangents(const RunPlan& plan, const RunPlan::Span& span,
     if (AngleBetween(**end, after) > AngleBetween(*leg_end, after)) *end = leg_end;
   }
 }
-
-}  // namespace
 
 SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
                            const FitPipelineOptions& options, const CurveFitter& fitter) {

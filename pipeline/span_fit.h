@@ -10,7 +10,10 @@
 // smoothing and pre-fit are not used here (pipeline.method = paper keeps
 // them).
 
+#include <Eigen/Core>
 #include <cstddef>
+#include <optional>
+#include <vector>
 
 #include "pipeline/fit_pipeline_options.h"
 #include "pipeline/run_fit.h"
@@ -26,6 +29,12 @@ std::vector<RunPlan::Span> PlanCornerSpans(const PreprocessedRun& pre, const G1R
 // The largest discrete curvature 2 sin(theta) / |P_{i+1} - P_{i-1}| at the
 // vertices of `points` (the evaluation's estimator on a G01 path).
 double MaxVertexCurvature(const std::vector<Eigen::Vector3d>& points);
+
+// The tangents the span's first fit leaves its ends along (span.end_tangents,
+// span.leg_min_neighbour_move_ratio); unset where there is none to give.
+void SpanEndTangents(const RunPlan& plan, const RunPlan::Span& span,
+                     const FitPipelineOptions& options, std::optional<Eigen::Vector3d>* start,
+                     std::optional<Eigen::Vector3d>* end);
 
 // Fits span [span.first_point, span.last_point] of the reduced points.
 SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,

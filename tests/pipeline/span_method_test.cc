@@ -16,6 +16,7 @@
 #include "io/gcode_reader.h"
 #include "pipeline/fit_toolpath.h"
 #include "pipeline/fitter_factory.h"
+#include "pipeline/span_fit.h"
 
 namespace tpfit {
 namespace {
@@ -313,6 +314,62 @@ TEST(SpanMethod, ACornerIsTurnedNoSharperThanTheInputTurnsIt) {
   EXPECT_NEAR(OutputTurnAt(arcs, 40, SpanEndTangent::kCornerLegs), arcs_turn, 1e-6);
   EXPECT_GT(OutputTurnAt(arcs, 40, SpanEndTangent::kLeastSquares), arcs_turn + 0.02);
   EXPECT_NEAR(OutputTurnAt(arcs, 40, SpanEndTangent::kLegsWhereSharper), arcs_turn, 1e-6);
+}
+
+// The arcs of ArcsMeetingAtACorner, 120 degrees apart, joined by one move of
+// `move_mm` at half the turn: corners of 60 degrees at both of its ends.
+G1Run ArcsAroundASingleMove(std::size_t points_per_side, double move_mm) {
+  constexpr double kRadius = 3.0, kChord = 0.15;
+  const auto arc = [&](double s) {
+    return Eigen::Vector3d(kRadius * std::sin(s / kRadius), kRadius * (std::cos(s / kRadius) - 1.0),
+                           0.0);
+  };
+  const auto turn = [](double rad) {
+    return Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  };
+  G1Run run;
+  const int n = static_cast<int>(points_per_side);
+  for (int i = -n; i <= 0; ++i) run.points_mm.push_back(arc(i * kChord));
+  const Eigen::Vector3d move_end = turn(M_PI / 3.0) * Eigen::Vector3d(move_mm, 0.0, 0.0);
+  for (int i = 0; i <= n; ++i) run.points_mm.push_back(move_end + turn(2.0 * M_PI / 3.0) * arc(i * kChord));
+  run.feed_mm_per_min.assign(run.points_mm.size() - 1, 1000.0);
+  return run;
+}
+
+// legs_where_sharper takes the leg of the arc after the single move (the
+// least-squares tangent turns away from the move more than the leg does),
+// unless the move is shorter than leg_min_neighbour_move_ratio times the leg.
+TEST(SpanMethod, NoLegIsTakenBesideAMicroMove) {
+  const auto start_tangent = [](double move_mm, double ratio, SpanEndTangent rule) {
+    const G1Run run = ArcsAroundASingleMove(40, move_mm);
+    FitPipelineOptions o;
+    o.tolerance_mm = 0.01;
+    o.span.end_tangents = rule;
+    o.span.leg_min_neighbour_move_ratio = ratio;
+    const RunPlan plan = PlanRun(run, o);
+    const std::vector<Eigen::Vector3d>& all = plan.pre.reduced_points;
+    EXPECT_EQ(all.size(), run.points_mm.size());
+    const auto after_move = std::find_if(plan.spans.begin(), plan.spans.end(),
+                                         [](const RunPlan::Span& s) { return s.first_point == 41; });
+    EXPECT_TRUE(after_move != plan.spans.end() && after_move != plan.spans.begin() &&
+                (after_move - 1)->first_point == 40)
+        << "the single move is not a span of its own";
+    if (after_move == plan.spans.end()) return Eigen::Vector3d(Eigen::Vector3d::Zero());
+    std::optional<Eigen::Vector3d> start, end;
+    SpanEndTangents(plan, *after_move, o, &start, &end);
+    EXPECT_TRUE(start.has_value());
+    return start.value_or(Eigen::Vector3d::Zero());
+  };
+  const G1Run micro = ArcsAroundASingleMove(40, 0.02);
+  const Eigen::Vector3d leg = (micro.points_mm[42] - micro.points_mm[41]).normalized();
+  const Eigen::Vector3d least_squares = start_tangent(0.02, 0.5, SpanEndTangent::kLeastSquares);
+  ASSERT_GT(std::acos(std::min(1.0, least_squares.dot(leg))), 0.01);
+  EXPECT_LT((start_tangent(0.02, 0.5, SpanEndTangent::kLegsWhereSharper) - least_squares).norm(), 1e-12);
+  EXPECT_LT((start_tangent(0.02, 0.0, SpanEndTangent::kLegsWhereSharper) - leg).norm(), 1e-12);
+  // A move as long as the leg: the leg.
+  const G1Run full = ArcsAroundASingleMove(40, 0.15);
+  const Eigen::Vector3d full_leg = (full.points_mm[42] - full.points_mm[41]).normalized();
+  EXPECT_LT((start_tangent(0.15, 0.5, SpanEndTangent::kLegsWhereSharper) - full_leg).norm(), 1e-12);
 }
 
 // A span fit sharper than 3 x its own points is accepted up to 5 x while it
