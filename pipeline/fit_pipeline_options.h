@@ -132,9 +132,9 @@ struct SpanMethodOptions {
   bool tangent_to_polyline = true;
   // How a span's ends (corners or run ends) are directed; where a fit along
   // them fails, the end is left free. Measured at 2 eps, sinumerik blocks,
-  // least squares / legs / legs where sharper: lhchips 3.05 / 2.99 / 3.02
-  // moves per block, flower 2.81 / 3.22 / 3.03; mb31 at 0.01 mm cycle
-  // 1216.09 / 1215.18 / 1215.04 s (input 1215.21).
+  // least squares / legs / legs where sharper (with the ratio below):
+  // lhchips 3.05 / 2.99 / 3.03 moves per block, flower 2.81 / 3.22 / 3.00;
+  // mb31 at 0.01 mm cycle 1216.09 / 1215.18 / 1215.04 s (input 1215.21).
   SpanEndTangent end_tangents = SpanEndTangent::kLegsWhereSharper;
   // legs_where_sharper: no leg beside a single move shorter than this times
   // the leg (a micro move at a cusp, met along itself by tangent_to_polyline).
