@@ -136,16 +136,16 @@ void MeasureTable(const BSplineCurve& curve, const StationRule& rule, bool start
   }
 }
 
-// Parameter of measure `target` by linear interpolation in the table.
-double ParameterOfMeasure(const std::vector<double>& table_u, const std::vector<double>& table_m,
-                          double target) {
-  const auto it = std::lower_bound(table_m.begin(), table_m.end(), target);
-  if (it == table_m.begin()) return table_u.front();
-  if (it == table_m.end()) return table_u.back();
-  const std::size_t i = static_cast<std::size_t>(it - table_m.begin());
-  const double dm = table_m[i] - table_m[i - 1];
-  const double t = dm > 0.0 ? (target - table_m[i - 1]) / dm : 0.0;
-  return table_u[i - 1] + t * (table_u[i] - table_u[i - 1]);
+// y at x by linear interpolation in the table (xs ascending), clamped to its
+// ends: a parameter from a measure, or a measure from a parameter.
+double Interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+  const auto it = std::lower_bound(xs.begin(), xs.end(), x);
+  if (it == xs.begin()) return ys.front();
+  if (it == xs.end()) return ys.back();
+  const std::size_t i = static_cast<std::size_t>(it - xs.begin());
+  const double dx = xs[i] - xs[i - 1];
+  const double t = dx > 0.0 ? (x - xs[i - 1]) / dx : 0.0;
+  return ys[i - 1] + t * (ys[i] - ys[i - 1]);
 }
 
 // The parameter of the curve point at chord `h` from its start (from_end
@@ -195,18 +195,9 @@ void AddCurve(const BSplineCurve& curve, std::size_t source, bool skip_first, bo
   if (start_corner) u_first = ParameterAtChord(curve, table_u, h, /*from_end=*/false);
   if (end_corner) u_last = ParameterAtChord(curve, table_u, h, /*from_end=*/true);
   // Fixed stations only where they leave at least a step between them.
-  const auto measure_at = [&](double u) {
-    const auto it = std::lower_bound(table_u.begin(), table_u.end(), u);
-    if (it == table_u.begin()) return table_m.front();
-    if (it == table_u.end()) return table_m.back();
-    const std::size_t i = static_cast<std::size_t>(it - table_u.begin());
-    const double du = table_u[i] - table_u[i - 1];
-    const double t = du > 0.0 ? (u - table_u[i - 1]) / du : 0.0;
-    return table_m[i - 1] + t * (table_m[i] - table_m[i - 1]);
-  };
   double lo = 0.0, hi = table_m.back();
-  const double m_first = std::isnan(u_first) ? lo : measure_at(u_first);
-  const double m_last = std::isnan(u_last) ? hi : measure_at(u_last);
+  const double m_first = std::isnan(u_first) ? lo : Interpolate(table_u, table_m, u_first);
+  const double m_last = std::isnan(u_last) ? hi : Interpolate(table_u, table_m, u_last);
   if (!(m_last - m_first >= 1.0)) {
     u_first = u_last = kNoParameter;  // too short: equal steps end to end
   } else {
@@ -217,7 +208,7 @@ void AddCurve(const BSplineCurve& curve, std::size_t source, bool skip_first, bo
   if (!std::isnan(u_first)) Add(curve.Evaluate(u_first), source, u_first, out);
   const int steps = std::max(1, static_cast<int>(std::lround(hi - lo)));
   for (int k = 1; k < steps; ++k) {
-    const double u = ParameterOfMeasure(table_u, table_m, lo + (hi - lo) * k / steps);
+    const double u = Interpolate(table_m, table_u, lo + (hi - lo) * k / steps);
     Add(curve.Evaluate(u), source, u, out);
   }
   if (!std::isnan(u_last)) Add(curve.Evaluate(u_last), source, u_last, out);
