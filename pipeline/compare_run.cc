@@ -79,13 +79,19 @@ ToolPathFitResult FitPlannedRuns(const ToolPath& toolpath, const std::vector<std
   return result;
 }
 
-// The independent certificate and the evaluation of one method's fit.
-// `compared` holds the compared runs alone, in order (m->fit.runs matches
-// it): the evaluation is `tpfit fit`'s before/after one on those runs, so
-// every method is judged at the input's stations with the input's C2 bar.
+// The input side of every method's evaluation: the compared runs alone, in
+// order (each method's fit.runs matches them), as `tpfit fit` judges them.
+struct ComparedInput {
+  ToolPath runs;
+  std::vector<std::vector<std::size_t>> corners;  // InputShapeCorners
+  PathEvaluation evaluation;
+};
+
+// The independent certificate and the evaluation of one method's fit, at the
+// input's stations with the input's C2 bars (`tpfit fit`'s output side).
 Status CertifyAndEvaluate(const Program& program, const std::vector<std::size_t>& runs,
-                          const ToolPath& compared, const FitPipelineOptions& options,
-                          MethodComparison* m, PathEvaluation* input) {
+                          const ComparedInput& input, const FitPipelineOptions& options,
+                          MethodComparison* m) {
   // The g1 output at the decimals `tpfit fit` uses by default.
   const int decimals = program.units == LengthUnits::kInch ? 6 : 4;
   SplineDialectOptions dialect;
@@ -101,13 +107,9 @@ Status CertifyAndEvaluate(const Program& program, const std::vector<std::size_t>
     }
     MergeToleranceCheck(out.check, &m->check);
   }
-  // The input side is the same for every method; evaluated again with each
-  // (its cost is small beside the fits), kept from the last.
-  ProgramEvaluation evaluation = EvaluateFittedProgram(
-      compared, m->fit, std::vector<bool>(runs.size(), true), options);
-  m->evaluation = std::move(evaluation.after);
+  m->evaluation = EvaluateFittedOutput(input.runs, m->fit, std::vector<bool>(runs.size(), true),
+                                       options, input.corners, input.evaluation);
   m->metrics = m->evaluation.total;
-  *input = std::move(evaluation.before);
   return Status::Ok();
 }
 
@@ -171,9 +173,12 @@ Status RunComparison(const Program& program, const FitPipelineOptions& options,
     }
   }
   const std::vector<std::size_t>& runs = result->compared_runs;
-  ToolPath compared;
-  compared.source_name = toolpath.source_name;
-  for (std::size_t r : runs) compared.runs.push_back(toolpath.runs[r]);
+  ComparedInput input;
+  input.runs.source_name = toolpath.source_name;
+  for (std::size_t r : runs) input.runs.runs.push_back(toolpath.runs[r]);
+  input.corners = InputShapeCorners(input.runs, options.threads);
+  input.evaluation =
+      EvaluateToolPath(input.runs, options.EvaluationFor(), options.machine, &input.corners);
 
   // The one preprocessing every method shares.
   const auto t0 = std::chrono::steady_clock::now();
@@ -206,13 +211,10 @@ Status RunComparison(const Program& program, const FitPipelineOptions& options,
     // A failing call repeats identically in every repeat; count one repeat.
     m.failed_fit_calls = fitter.failed_calls() / compare_options.repeats;
     m.failure_messages = fitter.messages();
-    if (Status s = CertifyAndEvaluate(program, runs, compared, options, &m,
-                                      &result->input_evaluation);
-        !s.ok()) {
-      return s;
-    }
+    if (Status s = CertifyAndEvaluate(program, runs, input, options, &m); !s.ok()) return s;
     result->methods.push_back(std::move(m));
   }
+  result->input_evaluation = std::move(input.evaluation);
   return Status::Ok();
 }
 

@@ -46,22 +46,20 @@ std::vector<SplinePiece> PassThroughPieces(const G1Run& run, std::size_t run_ind
   return out;
 }
 
-ProgramEvaluation EvaluateFittedProgram(const ToolPath& toolpath, const ToolPathFitResult& fit,
-                                        const std::vector<bool>& replaced,
-                                        const FitPipelineOptions& options) {
+PathEvaluation EvaluateFittedOutput(const ToolPath& toolpath, const ToolPathFitResult& fit,
+                                    const std::vector<bool>& replaced,
+                                    const FitPipelineOptions& options,
+                                    const std::vector<std::vector<std::size_t>>& input_corners,
+                                    const PathEvaluation& before) {
   CHECK_EQ(fit.runs.size(), toolpath.runs.size());
   CHECK_EQ(replaced.size(), toolpath.runs.size());
-  const EvaluationOptions eval_options = options.EvaluationFor();
-  const std::vector<std::vector<std::size_t>> input_corners =
-      InputShapeCorners(toolpath, options.threads);
-  ProgramEvaluation out;
+  CHECK_EQ(input_corners.size(), toolpath.runs.size());
   std::vector<SplinePiece> pieces;
   std::vector<std::vector<Eigen::Vector3d>> output_corners;
   for (std::size_t r = 0; r < fit.runs.size(); ++r) {
     const G1Run& run = toolpath.runs[r];
     std::vector<Eigen::Vector3d> corners;
     if (replaced[r]) {
-      ++out.replaced_runs;
       for (const FittedPiece& p : fit.runs[r].pieces) {
         pieces.push_back({p.curve, p.feed_mm_per_min, r});
       }
@@ -74,12 +72,22 @@ ProgramEvaluation EvaluateFittedProgram(const ToolPath& toolpath, const ToolPath
     }
     output_corners.push_back(std::move(corners));
   }
-  out.before = EvaluateToolPath(toolpath, eval_options, options.machine, &input_corners);
-  EvaluationOptions output_options = eval_options;
-  output_options.station_spacing_mm = out.before.station_spacing_mm;
-  output_options.station_chordal_tolerance_mm = out.before.station_chordal_tolerance_mm;
-  out.after = EvaluateSplinePath(pieces, output_options, options.machine, toolpath.source_name,
-                                 nullptr, &output_corners, &out.before);
+  EvaluationOptions output_options = options.EvaluationFor();
+  output_options.station_spacing_mm = before.station_spacing_mm;
+  output_options.station_chordal_tolerance_mm = before.station_chordal_tolerance_mm;
+  return EvaluateSplinePath(pieces, output_options, options.machine, toolpath.source_name,
+                            nullptr, &output_corners, &before);
+}
+
+ProgramEvaluation EvaluateFittedProgram(const ToolPath& toolpath, const ToolPathFitResult& fit,
+                                        const std::vector<bool>& replaced,
+                                        const FitPipelineOptions& options) {
+  const std::vector<std::vector<std::size_t>> input_corners =
+      InputShapeCorners(toolpath, options.threads);
+  ProgramEvaluation out;
+  out.before = EvaluateToolPath(toolpath, options.EvaluationFor(), options.machine, &input_corners);
+  out.after = EvaluateFittedOutput(toolpath, fit, replaced, options, input_corners, out.before);
+  for (bool r : replaced) out.replaced_runs += r ? 1 : 0;
   return out;
 }
 

@@ -36,6 +36,15 @@ struct ProgramEvaluation {
   std::size_t replaced_runs = 0;
 };
 
+// The output side alone, judged against `before`, the input's evaluation
+// with `input_corners` (InputShapeCorners; EvaluateFittedProgram makes both):
+// for callers that judge several fits of one input against it.
+PathEvaluation EvaluateFittedOutput(const ToolPath& toolpath, const ToolPathFitResult& fit,
+                                    const std::vector<bool>& replaced,
+                                    const FitPipelineOptions& options,
+                                    const std::vector<std::vector<std::size_t>>& input_corners,
+                                    const PathEvaluation& before);
+
 // `replaced[r]` says whether run r of `toolpath` is replaced by
 // fit.runs[r].pieces (fit.runs and replaced have one entry a run).
 ProgramEvaluation EvaluateFittedProgram(const ToolPath& toolpath, const ToolPathFitResult& fit,
