@@ -340,6 +340,9 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
   t->push_back(Double(KEY_FIELD(span.leg_min_neighbour_move_ratio), Closed(0, kBig),
                       "span method, legs_where_sharper: no leg beside a single move shorter than "
                       "this times the leg"));
+  t->push_back(Bool(KEY_FIELD(span.refit_hooked_free_ends),
+                    "span method: a span fit whose free end turns its corner sharper than the "
+                    "input's leg is fitted again along the leg (kept where that fails)"));
   t->push_back(Bool(KEY_FIELD(span.kinked_joint_to_g1),
                     "span method: a cubic that cannot meet its G1 neighbour tangent is kept as "
                     "G1 too (false: kept kinked, counted)"));

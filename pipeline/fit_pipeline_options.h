@@ -142,6 +142,10 @@ struct SpanMethodOptions {
   // there (0), 390 at 0.5; mb31 (its single moves as long as its legs) is
   // the same either way.
   double leg_min_neighbour_move_ratio = 0.5;
+  // A span fit whose free end (no tangent imposed) turns its corner sharper
+  // than the input's leg there is fitted again along that leg, and kept
+  // hooked only where that fails (span_fit.cc StraightenHookedFreeEnds).
+  bool refit_hooked_free_ends = true;
   // A joint whose directions differ by at most this (rad) counts as tangent
   // already and is not re-fitted. 1e-3 rad: a kink of 0.06 deg.
   double polyline_joint_angle_rad = 1e-3;

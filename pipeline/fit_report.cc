@@ -40,6 +40,8 @@ void WriteStats(const RunFitStats& s, JsonWriter* w) {
   w->Field("band_refinements", s.band_refinements);
   w->Field("span_rejected_curvature", s.span_rejected_curvature);
   w->Field("span_rejected_backtracking", s.span_rejected_backtracking);
+  w->Field("span_hooks_straightened", s.span_hooks_straightened);
+  w->Field("span_hooks_kept", s.span_hooks_kept);
   w->Field("span_joint_refits", s.span_joint_refits);
   w->Field("span_joint_fallbacks", s.span_joint_fallbacks);
   w->Field("span_joint_kinks_kept", s.span_joint_kinks_kept);

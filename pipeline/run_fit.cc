@@ -37,6 +37,8 @@ void AccumulateStats(const RunFitStats& s, RunFitStats* total) {
   total->band_refinements += s.band_refinements;
   total->span_rejected_curvature += s.span_rejected_curvature;
   total->span_rejected_backtracking += s.span_rejected_backtracking;
+  total->span_hooks_straightened += s.span_hooks_straightened;
+  total->span_hooks_kept += s.span_hooks_kept;
   total->span_joint_refits += s.span_joint_refits;
   total->span_joint_fallbacks += s.span_joint_fallbacks;
   total->span_joint_kinks_kept += s.span_joint_kinks_kept;

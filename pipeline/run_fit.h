@@ -51,6 +51,10 @@ struct RunFitStats {
   std::size_t direct_rejected_path = 0;
   std::size_t span_rejected_curvature = 0;  // span fits sharper than their points
   std::size_t span_rejected_backtracking = 0;  // span fits running back inside the band
+  // span fits whose free end hooked at a corner (turned it sharper than the
+  // input's leg): re-fitted along the leg, or kept so where that failed
+  std::size_t span_hooks_straightened = 0;
+  std::size_t span_hooks_kept = 0;
   // Span method, span.tangent_to_polyline: cubics re-fitted to meet a G1
   // neighbour tangent; cubics whose re-fit failed, kept as G1 too
   // (span.kinked_joint_to_g1) or kept kinked.

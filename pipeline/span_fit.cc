@@ -111,6 +111,10 @@ Eigen::Vector3d ClampedEndDirection(const BSplineCurve& c, bool at_end) {
   return Eigen::Vector3d::Zero();
 }
 
+// Slack of the corner-turn test (rad): 1 mrad, so that a free end that
+// happens to leave along its leg is not taken for a hook by rounding.
+constexpr double kCornerTurnSlackRad = 1e-3;
+
 struct RangeFitter {
   const RunPlan& plan;
   const FitPipelineOptions& options;
@@ -244,6 +248,67 @@ struct RangeFitter {
     return std::nullopt;
   }
 
+  // Whether the curve's end at the span's corner (at_end: its last point),
+  // left free, turns that corner sharper than the input's own leg does.
+  bool FreeEndTurnsSharper(const BSplineCurve& c, bool at_end) const {
+    const std::vector<Eigen::Vector3d>& all = plan.pre.reduced_points;
+    const std::size_t k = at_end ? span_last : span_first;
+    if (at_end ? k + 1 >= all.size() : k == 0) return false;
+    const Eigen::Vector3d leg = at_end ? all[k] - all[k - 1] : all[k + 1] - all[k];
+    const Eigen::Vector3d across = at_end ? all[k + 1] - all[k] : all[k] - all[k - 1];
+    const Eigen::Vector3d dir = ClampedEndDirection(c, at_end);
+    if (!(dir.squaredNorm() > 0.0) || !(leg.squaredNorm() > 0.0) || !(across.squaredNorm() > 0.0)) {
+      return false;
+    }
+    return AngleBetween(dir, across) > AngleBetween(leg, across) + kCornerTurnSlackRad;
+  }
+
+  // A free end (no tangent imposed, at a corner) bends into the corner
+  // within the band and can hook: cameo's at 2 eps arrived at a 42 deg
+  // corner turned 96 deg from the move after it. Where it turns the corner
+  // sharper than the input's leg does, the range is fitted again along that
+  // leg; the hooked fit is kept only where that one fails (counted).
+  // `start_tangent`, `end_tangent`: those c was fitted along; `first_start`,
+  // `first_end`: those of the first try (a leg already tried there and failed
+  // is not tried again).
+  void StraightenHookedFreeEnds(std::size_t a, std::size_t b,
+                                const std::optional<Eigen::Vector3d>& start_tangent,
+                                const std::optional<Eigen::Vector3d>& end_tangent,
+                                const std::optional<Eigen::Vector3d>& first_start,
+                                const std::optional<Eigen::Vector3d>& first_end,
+                                BSplineCurve* c) {
+    const std::vector<Eigen::Vector3d>& all = plan.pre.reduced_points;
+    const bool hooked_start = a == span_first && !start_tangent && FreeEndTurnsSharper(*c, false);
+    const bool hooked_end = b == span_last && !end_tangent && FreeEndTurnsSharper(*c, true);
+    if (!hooked_start && !hooked_end) return;
+    const auto tried = [](const std::optional<Eigen::Vector3d>& t, const Eigen::Vector3d& leg) {
+      return t.has_value() && t->dot(leg) > 1.0 - 1e-12;
+    };
+    std::optional<Eigen::Vector3d> s = start_tangent, e = end_tangent;
+    if (hooked_start) s = (all[a + 1] - all[a]).normalized();
+    if (hooked_end) e = (all[b] - all[b - 1]).normalized();
+    const bool retried = (!hooked_start || tried(first_start, *s)) &&
+                         (!hooked_end || tried(first_end, *e));
+    std::string why;
+    bool inside_band = false;
+    std::optional<BSplineCurve> along_legs;
+    if (retried) {
+      why = "the first fit was along it";
+    } else {
+      along_legs = TryFit(a, b, s, e, &why, &inside_band);
+    }
+    if (along_legs) {
+      ++out->stats.span_hooks_straightened;
+      *c = std::move(*along_legs);
+      return;
+    }
+    ++out->stats.span_hooks_kept;
+    out->notes.push_back("points " + std::to_string(plan.pre.hbp.reduced_indices[a]) + "-" +
+                         std::to_string(plan.pre.hbp.reduced_indices[b]) +
+                         " kept with a free end turning its corner sharper than the input: no "
+                         "fit along the leg (" + why + ")");
+  }
+
   void FitRange(std::size_t a, std::size_t b, const std::optional<Eigen::Vector3d>& start_tangent,
                 const std::optional<Eigen::Vector3d>& end_tangent, int depth) {
     ++out->stats.subsections;
@@ -266,11 +331,16 @@ struct RangeFitter {
       // not to curl; where they are wrong (at a cusp) the fit without them.
       const bool own_start = a == span_first && start_tangent.has_value();
       const bool own_end = b == span_last && end_tangent.has_value();
+      std::optional<Eigen::Vector3d> used_start = start_tangent, used_end = end_tangent;
       if (!c && (own_start || own_end)) {
         bool retry_inside = false;
-        c = TryFit(a, b, own_start ? std::nullopt : start_tangent,
-                   own_end ? std::nullopt : end_tangent, &why, &retry_inside);
+        if (own_start) used_start.reset();
+        if (own_end) used_end.reset();
+        c = TryFit(a, b, used_start, used_end, &why, &retry_inside);
         inside_band = inside_band || retry_inside;
+      }
+      if (c && options.span.refit_hooked_free_ends) {
+        StraightenHookedFreeEnds(a, b, used_start, used_end, start_tangent, end_tangent, &*c);
       }
       if (c) {
         ++out->stats.cubic_subsections;

@@ -430,14 +430,11 @@ void UsePointDistanceRefitsWithoutFairing(FitPipelineOptions* o) {
   o->span.c2_fit.weight_scaling = EnergyWeightScaling::kSimilarity;
 }
 
-// The G1 run of stellabee's raster finish (real CAM data, a quantised
-// height field) through `mark`, at most 60 moves either side of it; empty
-// when no run passes within 1 um.
-G1Run StellabeeRunThrough(const Eigen::Vector3d& mark) {
-  constexpr std::size_t window = 60;
+// The G1 run of a bundled corpus file (data/gcode/`file`) through `mark`, at
+// most `window` moves either side of it; empty when no run passes within 1 um.
+G1Run CorpusRunThrough(const std::string& file, const Eigen::Vector3d& mark, std::size_t window) {
   Program program;
-  const Status read = ReadProgramFile(
-      std::string(TPFIT_DATA_DIR) + "/gcode/linuxcnc_stellabee_raster_finish_inch.ngc", &program);
+  const Status read = ReadProgramFile(std::string(TPFIT_DATA_DIR) + "/gcode/" + file, &program);
   CHECK(read.ok()) << read.message();
   G1Run run;
   for (const G1Run& r : program.toolpath.runs) {
@@ -450,6 +447,12 @@ G1Run StellabeeRunThrough(const Eigen::Vector3d& mark) {
     }
   }
   return run;
+}
+
+// The G1 run of stellabee's raster finish (real CAM data, a quantised
+// height field) through `mark`, at most 60 moves either side of it.
+G1Run StellabeeRunThrough(const Eigen::Vector3d& mark) {
+  return CorpusRunThrough("linuxcnc_stellabee_raster_finish_inch.ngc", mark, 60);
 }
 
 // Both band directions of a run's fitted pieces, by independent code: every
@@ -691,6 +694,52 @@ TEST(SpanMethod, TangentDistanceRefitsKeepFewerControlPointsOnTheButterfly) {
   EXPECT_LT(control_points(by_default) * 20, control_points(point) * 19)
       << control_points(by_default) << " vs " << control_points(point);
   ExpectPiecesInsideBothWays(run, by_default, 0.01, 20000);
+}
+
+// Cameo's relief raster (real CAM data) at 2 eps: the span ending at a 42
+// deg corner failed along its end tangent and was fitted with its end free;
+// that end hooked inside the band and arrived turned 96 deg from the move
+// after the corner in the whole file, 51 deg in this window of it. Fitted
+// again along its leg, it turns the corner no sharper than the input; both
+// ways inside the band, by independent code.
+TEST(SpanMethod, AFreeEndThatHooksAtACornerIsFittedAgainAlongItsLeg) {
+  const Eigen::Vector3d corner(42.75, -1.203, -5.529);
+  const G1Run run = CorpusRunThrough("camotics_cameo_relief_raster.nc", corner, 80);
+  ASSERT_GT(run.points_mm.size(), 100u);
+  std::size_t k = 0;
+  while ((run.points_mm[k] - corner).norm() > 1e-3) ++k;
+  const std::vector<Eigen::Vector3d>& p = run.points_mm;
+  const Eigen::Vector3d leg = (p[k] - p[k - 1]).normalized();
+  const Eigen::Vector3d across = (p[k + 1] - p[k]).normalized();
+  const double input_turn = std::acos(std::clamp(leg.dot(across), -1.0, 1.0));
+  const auto fit = [&](bool refit) {
+    FitPipelineOptions o;
+    o.tolerance_mm = 0.114;
+    o.span.refit_hooked_free_ends = refit;
+    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+    return FitRun(run, o, *fitter);
+  };
+  // The turn from the arriving cubic's end direction to the move after the
+  // corner.
+  const auto arrival_turn = [&](const RunFitResult& r) {
+    for (const FittedPiece& piece : r.pieces) {
+      if (piece.last_point != k) continue;
+      EXPECT_EQ(piece.curve.degree, 3) << "the span before the corner is not a cubic";
+      Eigen::Vector3d d[2];
+      piece.curve.EvaluateDerivatives(piece.curve.EndParameter(), 1, d);
+      return std::acos(std::clamp(d[1].normalized().dot(across), -1.0, 1.0));
+    }
+    ADD_FAILURE() << "no piece ends at the corner";
+    return 0.0;
+  };
+  const RunFitResult hooked = fit(false);
+  const RunFitResult straightened = fit(true);
+  ASSERT_NEAR(input_turn, 0.733, 0.01);  // 42 deg
+  EXPECT_GT(arrival_turn(hooked), input_turn + 0.1);
+  EXPECT_LE(arrival_turn(straightened), input_turn + 1e-3);
+  EXPECT_GE(straightened.stats.span_hooks_straightened, 1u);
+  EXPECT_EQ(hooked.stats.span_hooks_straightened, 0u);
+  ExpectPiecesInsideBothWays(run, straightened, 0.114, 20000);
 }
 
 }  // namespace
