@@ -10,7 +10,9 @@ spline share of subsections (fitted pieces: cubics, and straight spans
 written as one move, whose share is given too), input G1 moves per output
 motion block, C2
 breaks, max curvature and cycle-time estimate of input and output (the same
-evaluation on both sides), control points and fit time.
+evaluation on both sides), control points and fit time; and, from the fit's
+input/points.csv and splines.json, the joints that turn sharper than the
+input turns there (sharper_joints, its own code).
 
 usage: quality_report.py [--set KEY=VALUE,...] [--methods M,...] TPFIT_BINARY OUT_DIR FILE...
 --set adds the same option overrides to every fit (e.g. a variant under study;
@@ -109,6 +111,81 @@ def cycle_floor(binary, path, work):
     return json.load(open(os.path.join(work, "summary.json")))["total"]["cycle_time_s"]
 
 
+def _unit(v):
+    n = math.sqrt(sum(c * c for c in v))
+    return [c / n for c in v] if n > 0 else None
+
+
+def _turn(u, v):
+    return math.acos(max(-1.0, min(1.0, sum(a * b for a, b in zip(u, v)))))
+
+
+def sharper_joints(work, tol, min_excess_rad=math.radians(5.0)):
+    """Joints of the output (where one piece meets the next) that turn more
+    than the input turns there: the sum of the input's vertex turns along its
+    run within the tolerance of the joint point (a V the input turns over
+    three close vertices is one turn of their sum). The input vertices are the first
+    station of each source point in the fit's input/points.csv (mm); a joint
+    point found in two runs is skipped. Returns (joints checked, joints
+    sharper by more than min_excess_rad, largest excess in degrees)."""
+    runs = {}
+    with open(os.path.join(work, "input", "points.csv")) as f:
+        last = None
+        for row in csv.DictReader(f):
+            key = (row["run"], row["source_index"])
+            if key == last:
+                continue
+            last = key
+            runs.setdefault(row["run"], []).append(
+                [float(row["x_mm"]), float(row["y_mm"]), float(row["z_mm"])])
+    where = {}
+    for r, pts in runs.items():
+        for i, q in enumerate(pts):
+            k = tuple(round(c, 3) for c in q)
+            where[k] = None if k in where else (r, i)
+    pieces = json.load(open(os.path.join(work, "splines.json")))["pieces"]
+
+    def end_direction(cp, at_end):
+        for k in range(1, len(cp)):
+            a, b = (cp[-1 - k], cp[-1]) if at_end else (cp[0], cp[k])
+            d = _unit([y - x for x, y in zip(a, b)])
+            if d:
+                return d
+        return None
+
+    checked = sharper = 0
+    worst = 0.0
+    for prev, nxt in zip(pieces, pieces[1:]):
+        a, b = prev["control_points"], nxt["control_points"]
+        if max(abs(x - y) for x, y in zip(a[-1], b[0])) > 1e-6:
+            continue
+        if prev["degree"] == 1 and nxt["degree"] == 1:
+            continue  # a G1 vertex: the input's own (or a straight span's end)
+        hit = where.get(tuple(round(c, 3) for c in b[0]))
+        din, dout = end_direction(a, True), end_direction(b, False)
+        if hit is None or not din or not dout:
+            continue
+        pts = runs[hit[0]]
+        i = hit[1]
+        lo = hi = i
+        while lo > 0 and math.dist(pts[lo - 1], pts[i]) <= tol:
+            lo -= 1
+        while hi + 1 < len(pts) and math.dist(pts[hi + 1], pts[i]) <= tol:
+            hi += 1
+        input_turn = 0.0
+        for j in range(max(1, lo), min(hi, len(pts) - 2) + 1):
+            u = _unit([y - x for x, y in zip(pts[j - 1], pts[j])])
+            v = _unit([y - x for x, y in zip(pts[j], pts[j + 1])])
+            if u and v:
+                input_turn += _turn(u, v)
+        checked += 1
+        excess = _turn(din, dout) - min(math.pi, input_turn)
+        worst = max(worst, excess)
+        if excess > min_excess_rad:
+            sharper += 1
+    return checked, sharper, math.degrees(worst)
+
+
 def fit(binary, path, tol, options, work):
     out_nc = os.path.join(work, "fitted.nc")
     t0 = time.time()
@@ -131,7 +208,9 @@ def fit(binary, path, tol, options, work):
     pieces = json.load(open(os.path.join(work, "splines.json")))["pieces"]
     replaced = sum(r["stats"]["input_points"] - 1 for r in d["runs"] if r["replaced"])
     in_g1_pieces = sum(len(p["control_points"]) - 1 for p in pieces if p["degree"] == 1)
+    joints, sharper, excess = sharper_joints(work, tol)
     return {
+        "joints_checked": joints, "joints_sharper": sharper, "joint_excess_max_deg": excess,
         "cubic_move_share": (replaced - in_g1_pieces) / max(1, d["input_g1_moves"]),
         "spline_share": (subs - t["polyline_subsections"]) / subs,
         "line_share": t.get("line_subsections", 0) / subs,
@@ -192,7 +271,8 @@ def main():
             "cubic_move_share", "moves_per_block",
             "output_blocks", "poly_moves_per_block", "poly_blocks", "poly_band_mm",
             "poly_violations", "poly_error", "control_points", "c2_in", "c2_out",
-            "c2_out_own_bar", "kmax_in", "kmax_out",
+            "c2_out_own_bar", "kmax_in", "kmax_out", "joints_checked", "joints_sharper",
+            "joint_excess_max_deg",
             "cycle_in", "cycle_out", "cycle_floor", "points_max_mm", "path_max_mm", "violations", "wall_s",
             "error"]
     with open(os.path.join(out_dir, "quality.csv"), "w", newline="") as f:
@@ -228,11 +308,15 @@ def main():
                 "against its own mean, the paper's rule on that path alone. Cycle floor: the "
                 "input's estimate with acceleration, jerk and block rate unbounded, its length "
                 "at its programmed feed; a fit runs faster than that only by a shorter path "
-                "(corners cut inside a wide band).\n\n")
+                "(corners cut inside a wide band). Sharper joints: of the joints where a "
+                "cubic meets another piece, those that turn more than 5 deg beyond the input's "
+                "turn there (its vertex turns along the run within the tolerance of the joint), "
+                "of those checked, and the largest excess.\n\n")
         f.write("| file | tol (mm) | method | fitted share (lines) | moves in cubics | moves/block BSPLINE / POLY "
                 "| C2 breaks in -> out (own bar) "
-                "| max k in -> out (1/mm) | cycle in -> out (floor) (s) | CP | band max a / b (mm) | "
-                "fit wall (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+                "| max k in -> out (1/mm) | sharper joints / checked (max deg) "
+                "| cycle in -> out (floor) (s) | CP | band max a / b (mm) | "
+                "fit wall (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             if "error" in r:
                 f.write("| %s | %s | %s | error: %s |\n" % (r["file"], g(r["tol_mm"]), r["method"],
@@ -244,12 +328,13 @@ def main():
             if r.get("poly_violations"):
                 poly += " (%d outside)" % r["poly_violations"]
             f.write("| %s | %s | %s | %.0f %% (%.0f %%) | %.0f %% | %.2f / %s | %d -> %d (%d) | %s -> %s | "
-                    "%s -> %s (%s) | %d | %s / %s | %.1f |\n" % (
+                    "%d / %d (%.0f) | %s -> %s (%s) | %d | %s / %s | %.1f |\n" % (
                         r["file"], tol, r["method"], 100 * r["spline_share"],
                         100 * r["line_share"], 100 * r["cubic_move_share"],
                         r["moves_per_block"], poly, r["c2_in"], r["c2_out"],
                         r["c2_out_own_bar"], g(r["kmax_in"]),
-                        g(r["kmax_out"]), g(r["cycle_in"], 5), g(r["cycle_out"], 5),
+                        g(r["kmax_out"]), r["joints_sharper"], r["joints_checked"],
+                        r["joint_excess_max_deg"], g(r["cycle_in"], 5), g(r["cycle_out"], 5),
                         g(r["cycle_floor"], 5) if r["cycle_floor"] is not None else "-",
                         r["control_points"], g(r["points_max_mm"]), g(r["path_max_mm"]),
                         r["wall_s"]))
