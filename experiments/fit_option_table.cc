@@ -342,7 +342,8 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
                       "this times the leg"));
   t->push_back(Bool(KEY_FIELD(span.refit_hooked_free_ends),
                     "span method: a span fit whose free end turns its corner sharper than the "
-                    "input's leg is fitted again along the leg (kept where that fails)"));
+                    "input's leg is fitted again along the leg; where that fails, kept if it "
+                    "has fewer control points than moves, else kept as G1"));
   t->push_back(Bool(KEY_FIELD(span.kinked_joint_to_g1),
                     "span method: a cubic that cannot meet its G1 neighbour tangent is kept as "
                     "G1 too (false: kept kinked, counted)"));

@@ -143,8 +143,13 @@ struct SpanMethodOptions {
   // the same either way.
   double leg_min_neighbour_move_ratio = 0.5;
   // A span fit whose free end (no tangent imposed) turns its corner sharper
-  // than the input's leg there is fitted again along that leg, and kept
-  // hooked only where that fails (span_fit.cc StraightenHookedFreeEnds).
+  // than the input's leg there is fitted again along that leg; where that
+  // fails it is kept hooked if it has fewer control points than moves, and
+  // kept as its G1 moves otherwise (span_fit.cc StraightenHookedFreeEnds).
+  // Measured at 2 eps against keeping every hooked fit: joints more than 5
+  // deg sharper than the input (results/quality's column) tiger 102 -> 26,
+  // cameo 154 -> 125; control points tiger -3 %, cameo -0.9 %; stellabee's
+  // cycle estimate 1671.4 -> 1674.7 s (its V notches run slower as G1).
   bool refit_hooked_free_ends = true;
   // A joint whose directions differ by at most this (rad) counts as tangent
   // already and is not re-fitted. 1e-3 rad: a kink of 0.06 deg.

@@ -55,6 +55,8 @@ struct RunFitStats {
   // input's leg): re-fitted along the leg, or kept so where that failed
   std::size_t span_hooks_straightened = 0;
   std::size_t span_hooks_kept = 0;
+  // hooked span fits kept as G1 instead: no fewer control points than moves
+  std::size_t span_hooks_to_g1 = 0;
   // Span method, span.tangent_to_polyline: cubics re-fitted to meet a G1
   // neighbour tangent; cubics whose re-fit failed, kept as G1 too
   // (span.kinked_joint_to_g1) or kept kinked.

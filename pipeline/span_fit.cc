@@ -267,7 +267,8 @@ struct RangeFitter {
   // within the band and can hook: cameo's at 2 eps arrived at a 42 deg
   // corner turned 96 deg from the move after it. Where it turns the corner
   // sharper than the input's leg does, the range is fitted again along that
-  // leg; the hooked fit is kept only where that one fails (counted).
+  // leg; where that fails, the hooked fit is kept if it saves blocks and
+  // reset if not (*c emptied: the caller keeps the moves as G1).
   // `start_tangent`, `end_tangent`: those c was fitted along; `first_start`,
   // `first_end`: those of the first try (a leg already tried there and failed
   // is not tried again).
@@ -276,10 +277,10 @@ struct RangeFitter {
                                 const std::optional<Eigen::Vector3d>& end_tangent,
                                 const std::optional<Eigen::Vector3d>& first_start,
                                 const std::optional<Eigen::Vector3d>& first_end,
-                                BSplineCurve* c) {
+                                std::optional<BSplineCurve>* c) {
     const std::vector<Eigen::Vector3d>& all = plan.pre.reduced_points;
-    const bool hooked_start = a == span_first && !start_tangent && FreeEndTurnsSharper(*c, false);
-    const bool hooked_end = b == span_last && !end_tangent && FreeEndTurnsSharper(*c, true);
+    const bool hooked_start = a == span_first && !start_tangent && FreeEndTurnsSharper(**c, false);
+    const bool hooked_end = b == span_last && !end_tangent && FreeEndTurnsSharper(**c, true);
     if (!hooked_start && !hooked_end) return;
     const auto tried = [](const std::optional<Eigen::Vector3d>& t, const Eigen::Vector3d& leg) {
       return t.has_value() && t->dot(leg) > 1.0 - 1e-12;
@@ -299,7 +300,14 @@ struct RangeFitter {
     }
     if (along_legs) {
       ++out->stats.span_hooks_straightened;
-      *c = std::move(*along_legs);
+      *c = std::move(along_legs);
+      return;
+    }
+    // A hooked cubic with no fewer control points than its moves saves no
+    // blocks over those moves: they are kept as G1, which turns as the input.
+    if ((*c)->control_points.size() >= b - a) {
+      ++out->stats.span_hooks_to_g1;
+      c->reset();
       return;
     }
     ++out->stats.span_hooks_kept;
@@ -340,7 +348,8 @@ struct RangeFitter {
         inside_band = inside_band || retry_inside;
       }
       if (c && options.span.refit_hooked_free_ends) {
-        StraightenHookedFreeEnds(a, b, used_start, used_end, start_tangent, end_tangent, &*c);
+        StraightenHookedFreeEnds(a, b, used_start, used_end, start_tangent, end_tangent, &c);
+        if (!c) why = "a hooked free end and no fewer control points than moves";
       }
       if (c) {
         ++out->stats.cubic_subsections;

@@ -742,6 +742,64 @@ TEST(SpanMethod, AFreeEndThatHooksAtACornerIsFittedAgainAlongItsLeg) {
   ExpectPiecesInsideBothWays(run, straightened, 0.114, 20000);
 }
 
+// Tiger's relief raster (real CAM data) at 2 eps: a four-move span between
+// corners fitted with a free end hooked at its corner, and re-fitted along
+// the leg missed. Its cubic has as many control points as the span has
+// moves, so it saves no blocks: the span is kept as its G1 moves, which turn
+// as the input does, where the hooked cubic turned sharper.
+TEST(SpanMethod, AHookedCubicWithNoFewerControlPointsThanMovesIsKeptAsG1) {
+  const Eigen::Vector3d start(28.167, 39.167, -9.277), end(26.833, 39.167, -10.0);
+  const G1Run run = CorpusRunThrough("camotics_tiger_relief_raster.nc", start, 80);
+  ASSERT_GT(run.points_mm.size(), 100u);
+  std::size_t a = 0, b = 0;
+  while ((run.points_mm[a] - start).norm() > 1e-3) ++a;
+  while ((run.points_mm[b] - end).norm() > 1e-3) ++b;
+  ASSERT_EQ(b, a + 4);
+  const auto fit = [&](bool refit) {
+    FitPipelineOptions o;
+    o.tolerance_mm = 0.0177;
+    o.span.refit_hooked_free_ends = refit;
+    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+    return FitRun(run, o, *fitter);
+  };
+  // The largest excess, over the span's two ends, of the output's turn over
+  // the input's turn there.
+  const auto end_excess = [&](const RunFitResult& r) {
+    double excess = -1.0;
+    for (std::size_t i = 0; i + 1 < r.pieces.size(); ++i) {
+      const std::size_t k = r.pieces[i].last_point;
+      if (k != a && k != b) continue;
+      Eigen::Vector3d din[2], dout[2];
+      const BSplineCurve& in = r.pieces[i].curve;
+      const BSplineCurve& out = r.pieces[i + 1].curve;
+      in.EvaluateDerivatives(in.EndParameter(), 1, din);
+      out.EvaluateDerivatives(out.StartParameter(), 1, dout);
+      const double turn = std::acos(std::clamp(din[1].normalized().dot(dout[1].normalized()), -1.0, 1.0));
+      excess = std::max(excess, turn - InputTurnAt(run, k));
+    }
+    return excess;
+  };
+  const auto piece_from = [](const RunFitResult& r, std::size_t first) -> const FittedPiece* {
+    for (const FittedPiece& p : r.pieces) {
+      if (p.first_point == first) return &p;
+    }
+    return nullptr;
+  };
+  const RunFitResult hooked = fit(false);
+  const RunFitResult kept_g1 = fit(true);
+  const FittedPiece* before = piece_from(hooked, a);
+  const FittedPiece* after = piece_from(kept_g1, a);
+  ASSERT_TRUE(before != nullptr && after != nullptr);
+  EXPECT_EQ(before->kind, FittedPiece::Kind::kSubsection);
+  EXPECT_GE(before->curve.control_points.size(), b - a);
+  EXPECT_GT(end_excess(hooked), 0.05);
+  EXPECT_EQ(after->kind, FittedPiece::Kind::kPolyline);
+  EXPECT_EQ(after->last_point, b);
+  EXPECT_LE(end_excess(kept_g1), 1e-9);
+  EXPECT_GE(kept_g1.stats.span_hooks_to_g1, 1u);
+  ExpectPiecesInsideBothWays(run, kept_g1, 0.0177, 20000);
+}
+
 }  // namespace
 
 }  // namespace tpfit
