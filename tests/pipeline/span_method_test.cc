@@ -595,6 +595,9 @@ TEST(SpanMethod, ACubicHalfMeetsAHalfKeptAsG1Tangent) {
     o.spline_output = true;
     o.span.tangent_to_polyline = refit;
     o.span.kinked_joint_to_g1 = to_g1;
+    // The joints as measured below, before hooked free ends were re-fitted
+    // (that rule changes which of these spans are cubics).
+    o.span.refit_hooked_free_ends = false;
     const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
     return FitRun(run, o, *fitter);
   };
