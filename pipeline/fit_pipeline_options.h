@@ -146,10 +146,11 @@ struct SpanMethodOptions {
   // than the input's leg there is fitted again along that leg; where that
   // fails it is kept hooked if it has fewer control points than moves, and
   // kept as its G1 moves otherwise (span_fit.cc StraightenHookedFreeEnds).
-  // Measured at 2 eps against keeping every hooked fit: joints more than 5
-  // deg sharper than the input (results/quality's column) tiger 102 -> 26,
-  // cameo 154 -> 125; control points tiger -3 %, cameo -0.9 %; stellabee's
-  // cycle estimate 1671.4 -> 1674.7 s (its V notches run slower as G1).
+  // Measured at 2 eps (results/quality) against keeping every hooked fit:
+  // joints more than 5 deg sharper than the input tiger 102 -> 29, cameo
+  // 154 -> 125; control points tiger 27,158 -> 26,437, cameo 13,810 ->
+  // 13,684; stellabee's cycle estimate 1671.4 -> 1674.9 s (its V notches run
+  // slower as G1).
   bool refit_hooked_free_ends = true;
   // A joint whose directions differ by at most this (rad) counts as tangent
   // already and is not re-fitted. 1e-3 rad: a kink of 0.06 deg.
