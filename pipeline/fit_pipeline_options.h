@@ -145,7 +145,8 @@ struct SpanMethodOptions {
   // A span fit whose free end (no tangent imposed) turns its corner sharper
   // than the input's leg there is fitted again along that leg; where that
   // fails it is kept hooked if it has fewer control points than moves, and
-  // kept as its G1 moves otherwise (span_fit.cc StraightenHookedFreeEnds).
+  // is otherwise a failed fit (halved, or kept as its G1 moves when too short
+  // to halve; span_fit.cc StraightenHookedFreeEnds).
   // Measured at 2 eps (results/quality) against keeping every hooked fit:
   // joints more than 5 deg sharper than the input tiger 102 -> 29, cameo
   // 154 -> 125; control points tiger 27,158 -> 26,437, cameo 13,810 ->

@@ -268,7 +268,8 @@ struct RangeFitter {
   // corner turned 96 deg from the move after it. Where it turns the corner
   // sharper than the input's leg does, the range is fitted again along that
   // leg; where that fails, the hooked fit is kept if it saves blocks and
-  // reset if not (*c emptied: the caller keeps the moves as G1).
+  // reset if not (*c emptied: the caller treats it as a failed fit, halving
+  // the range or keeping its moves as G1).
   // `start_tangent`, `end_tangent`: those c was fitted along; `first_start`,
   // `first_end`: those of the first try (a leg already tried there and failed
   // is not tried again).
@@ -304,7 +305,7 @@ struct RangeFitter {
       return;
     }
     // A hooked cubic with no fewer control points than its moves saves no
-    // blocks over those moves: they are kept as G1, which turns as the input.
+    // blocks over those moves, which as G1 turn as the input does.
     if ((*c)->control_points.size() >= b - a) {
       ++out->stats.span_hooks_to_g1;
       c->reset();
