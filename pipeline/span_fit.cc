@@ -111,6 +111,13 @@ Eigen::Vector3d ClampedEndDirection(const BSplineCurve& c, bool at_end) {
   return Eigen::Vector3d::Zero();
 }
 
+// Whether a span end along `dir` turns from the move `across` the corner by
+// more than `slack_rad` beyond what the span's own leg there turns from it.
+bool TurnsSharperThanLeg(const Eigen::Vector3d& dir, const Eigen::Vector3d& leg,
+                         const Eigen::Vector3d& across, double slack_rad) {
+  return AngleBetween(dir, across) > AngleBetween(leg, across) + slack_rad;
+}
+
 // Slack of the corner-turn test (rad): 1 mrad, so that a free end that
 // happens to leave along its leg is not taken for a hook by rounding.
 constexpr double kCornerTurnSlackRad = 1e-3;
@@ -260,7 +267,7 @@ struct RangeFitter {
     if (!(dir.squaredNorm() > 0.0) || !(leg.squaredNorm() > 0.0) || !(across.squaredNorm() > 0.0)) {
       return false;
     }
-    return AngleBetween(dir, across) > AngleBetween(leg, across) + kCornerTurnSlackRad;
+    return TurnsSharperThanLeg(dir, leg, across, kCornerTurnSlackRad);
   }
 
   // A free end (no tangent imposed, at a corner) bends into the corner
@@ -549,12 +556,12 @@ void SpanEndTangents(const RunPlan& plan, const RunPlan::Span& span,
   if (a > 0 && *start && leg_start &&
       CornerMayTakeLeg(plan, a, /*starts_there=*/false, (all[a + 1] - all[a]).norm(), ratio)) {
     const Eigen::Vector3d before = all[a] - all[a - 1];
-    if (AngleBetween(before, **start) > AngleBetween(before, *leg_start)) *start = leg_start;
+    if (TurnsSharperThanLeg(**start, *leg_start, before, 0.0)) *start = leg_start;
   }
   if (b + 1 < all.size() && *end && leg_end &&
       CornerMayTakeLeg(plan, b, /*starts_there=*/true, (all[b] - all[b - 1]).norm(), ratio)) {
     const Eigen::Vector3d after = all[b + 1] - all[b];
-    if (AngleBetween(**end, after) > AngleBetween(*leg_end, after)) *end = leg_end;
+    if (TurnsSharperThanLeg(**end, *leg_end, after, 0.0)) *end = leg_end;
   }
 }
 

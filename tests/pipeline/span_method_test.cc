@@ -246,6 +246,16 @@ TEST(SpanMethod, AFreeEndMayTurnIntoItsCornerAsSharplyAsTheInput) {
   ExpectInsideAndNoSharperThanTheInput(run, with, 0.01);
 }
 
+// The output's turning angle where piece i of `fit` meets piece i + 1.
+double JointTurn(const RunFitResult& fit, std::size_t i) {
+  const BSplineCurve& in = fit.pieces[i].curve;
+  const BSplineCurve& out = fit.pieces[i + 1].curve;
+  Eigen::Vector3d din[2], dout[2];
+  in.EvaluateDerivatives(in.EndParameter(), 1, din);
+  out.EvaluateDerivatives(out.StartParameter(), 1, dout);
+  return std::acos(std::clamp(din[1].normalized().dot(dout[1].normalized()), -1.0, 1.0));
+}
+
 // The output's turning angle at the joint of the pieces that meet at input
 // point `corner`, with the span ends directed by `rule`.
 double OutputTurnAt(const G1Run& run, std::size_t corner, SpanEndTangent rule) {
@@ -257,13 +267,9 @@ double OutputTurnAt(const G1Run& run, std::size_t corner, SpanEndTangent rule) {
   ExpectInsideAndNoSharperThanTheInput(run, fit, 0.01);
   for (std::size_t i = 0; i + 1 < fit.pieces.size(); ++i) {
     if (fit.pieces[i].last_point != corner) continue;
-    const BSplineCurve& in = fit.pieces[i].curve;
-    const BSplineCurve& out = fit.pieces[i + 1].curve;
-    Eigen::Vector3d din[2], dout[2];
-    in.EvaluateDerivatives(in.EndParameter(), 1, din);
-    out.EvaluateDerivatives(out.StartParameter(), 1, dout);
-    EXPECT_TRUE(in.degree == 3 || out.degree == 3) << "both sides kept as G1";
-    return std::acos(std::clamp(din[1].normalized().dot(dout[1].normalized()), -1.0, 1.0));
+    EXPECT_TRUE(fit.pieces[i].curve.degree == 3 || fit.pieces[i + 1].curve.degree == 3)
+        << "both sides kept as G1";
+    return JointTurn(fit, i);
   }
   ADD_FAILURE() << "no joint at the corner";
   return 0.0;
@@ -699,6 +705,22 @@ TEST(SpanMethod, TangentDistanceRefitsKeepFewerControlPointsOnTheButterfly) {
   ExpectPiecesInsideBothWays(run, by_default, 0.01, 20000);
 }
 
+// The position of `point` in the run (within 1 um); the run's size when absent.
+std::size_t IndexOfPoint(const G1Run& run, const Eigen::Vector3d& point) {
+  std::size_t i = 0;
+  while (i < run.points_mm.size() && (run.points_mm[i] - point).norm() > 1e-3) ++i;
+  return i;
+}
+
+// The default fit at `tolerance_mm`, hooked free ends re-fitted or not.
+RunFitResult FitWithHookRefit(const G1Run& run, double tolerance_mm, bool refit) {
+  FitPipelineOptions o;
+  o.tolerance_mm = tolerance_mm;
+  o.span.refit_hooked_free_ends = refit;
+  const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
+  return FitRun(run, o, *fitter);
+}
+
 // Cameo's relief raster (real CAM data) at 2 eps: the span ending at a 42
 // deg corner failed along its end tangent and was fitted with its end free;
 // that end hooked inside the band and arrived turned 96 deg from the move
@@ -709,19 +731,11 @@ TEST(SpanMethod, AFreeEndThatHooksAtACornerIsFittedAgainAlongItsLeg) {
   const Eigen::Vector3d corner(42.75, -1.203, -5.529);
   const G1Run run = CorpusRunThrough("camotics_cameo_relief_raster.nc", corner, 80);
   ASSERT_GT(run.points_mm.size(), 100u);
-  std::size_t k = 0;
-  while ((run.points_mm[k] - corner).norm() > 1e-3) ++k;
+  const std::size_t k = IndexOfPoint(run, corner);
+  ASSERT_LT(k + 1, run.points_mm.size());
   const std::vector<Eigen::Vector3d>& p = run.points_mm;
-  const Eigen::Vector3d leg = (p[k] - p[k - 1]).normalized();
   const Eigen::Vector3d across = (p[k + 1] - p[k]).normalized();
-  const double input_turn = std::acos(std::clamp(leg.dot(across), -1.0, 1.0));
-  const auto fit = [&](bool refit) {
-    FitPipelineOptions o;
-    o.tolerance_mm = 0.114;
-    o.span.refit_hooked_free_ends = refit;
-    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
-    return FitRun(run, o, *fitter);
-  };
+  const double input_turn = InputTurnAt(run, k);
   // The turn from the arriving cubic's end direction to the move after the
   // corner.
   const auto arrival_turn = [&](const RunFitResult& r) {
@@ -735,8 +749,8 @@ TEST(SpanMethod, AFreeEndThatHooksAtACornerIsFittedAgainAlongItsLeg) {
     ADD_FAILURE() << "no piece ends at the corner";
     return 0.0;
   };
-  const RunFitResult hooked = fit(false);
-  const RunFitResult straightened = fit(true);
+  const RunFitResult hooked = FitWithHookRefit(run, 0.114, false);
+  const RunFitResult straightened = FitWithHookRefit(run, 0.114, true);
   ASSERT_NEAR(input_turn, 0.733, 0.01);  // 42 deg
   EXPECT_GT(arrival_turn(hooked), input_turn + 0.1);
   EXPECT_LE(arrival_turn(straightened), input_turn + 1e-3);
@@ -754,17 +768,8 @@ TEST(SpanMethod, AHookedCubicWithNoFewerControlPointsThanMovesIsKeptAsG1) {
   const Eigen::Vector3d start(28.167, 39.167, -9.277), end(26.833, 39.167, -10.0);
   const G1Run run = CorpusRunThrough("camotics_tiger_relief_raster.nc", start, 80);
   ASSERT_GT(run.points_mm.size(), 100u);
-  std::size_t a = 0, b = 0;
-  while ((run.points_mm[a] - start).norm() > 1e-3) ++a;
-  while ((run.points_mm[b] - end).norm() > 1e-3) ++b;
+  const std::size_t a = IndexOfPoint(run, start), b = IndexOfPoint(run, end);
   ASSERT_EQ(b, a + 4);
-  const auto fit = [&](bool refit) {
-    FitPipelineOptions o;
-    o.tolerance_mm = 0.0177;
-    o.span.refit_hooked_free_ends = refit;
-    const auto fitter = MakeFitter(o.fitter, o.C2FitOptions());
-    return FitRun(run, o, *fitter);
-  };
   // The largest excess, over the span's two ends, of the output's turn over
   // the input's turn there.
   const auto end_excess = [&](const RunFitResult& r) {
@@ -772,13 +777,7 @@ TEST(SpanMethod, AHookedCubicWithNoFewerControlPointsThanMovesIsKeptAsG1) {
     for (std::size_t i = 0; i + 1 < r.pieces.size(); ++i) {
       const std::size_t k = r.pieces[i].last_point;
       if (k != a && k != b) continue;
-      Eigen::Vector3d din[2], dout[2];
-      const BSplineCurve& in = r.pieces[i].curve;
-      const BSplineCurve& out = r.pieces[i + 1].curve;
-      in.EvaluateDerivatives(in.EndParameter(), 1, din);
-      out.EvaluateDerivatives(out.StartParameter(), 1, dout);
-      const double turn = std::acos(std::clamp(din[1].normalized().dot(dout[1].normalized()), -1.0, 1.0));
-      excess = std::max(excess, turn - InputTurnAt(run, k));
+      excess = std::max(excess, JointTurn(r, i) - InputTurnAt(run, k));
     }
     return excess;
   };
@@ -788,8 +787,8 @@ TEST(SpanMethod, AHookedCubicWithNoFewerControlPointsThanMovesIsKeptAsG1) {
     }
     return nullptr;
   };
-  const RunFitResult hooked = fit(false);
-  const RunFitResult kept_g1 = fit(true);
+  const RunFitResult hooked = FitWithHookRefit(run, 0.0177, false);
+  const RunFitResult kept_g1 = FitWithHookRefit(run, 0.0177, true);
   const FittedPiece* before = piece_from(hooked, a);
   const FittedPiece* after = piece_from(kept_g1, a);
   ASSERT_TRUE(before != nullptr && after != nullptr);
