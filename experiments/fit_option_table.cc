@@ -344,6 +344,12 @@ void AddSpanRows(std::vector<FitOptionBinding>* t) {
                     "span method: a span fit whose free end turns its corner sharper than the "
                     "input's leg is fitted again along the leg; where that fails, kept if it "
                     "has fewer control points than moves, else kept as G1"));
+  t->push_back(Double(KEY_FIELD(span.long_line_moves), Closed(0, kBig),
+                      "span method: a move at least this many times its span's median move is "
+                      "kept as its line, the fits either side meeting it tangent (0 = off)"));
+  t->push_back(Double(KEY_FIELD(span.long_line_min_mm), Closed(0, kBig),
+                      "span method: the shortest move kept as its line by span.long_line_moves "
+                      "(mm)"));
   t->push_back(Bool(KEY_FIELD(span.kinked_joint_to_g1),
                     "span method: a cubic that cannot meet its G1 neighbour tangent is kept as "
                     "G1 too (false: kept kinked, counted)"));

@@ -153,6 +153,25 @@ struct SpanMethodOptions {
   // 13,684; stellabee's cycle estimate 1671.4 -> 1674.9 s (its V notches run
   // slower as G1).
   bool refit_hooked_free_ends = true;
+  // A move inside a span at least this many times the span's median move
+  // (count of median moves; 0 = off, the default) and at least
+  // long_line_min_mm long, which its neighbours run into tangent (span_fit.cc
+  // LongMovesInSpan), is kept as its straight line, the fits either side
+  // meeting it tangent, as CAM runs an arc into a line. A cubic laid along a
+  // long line is not straight: it rings off the curved stretch beside it
+  // (curvature 1e-4-1e-2 1/mm), and each ring is an inflexion the input's
+  // line does not have. Off by default: it suits 2.5-D pockets of lines and
+  // arcs, not 3-D finishing. Measured at 8 (sinumerik, against 0): sheeptile
+  // at 0.01 mm moves per block +9 %, mathematical inflexions 1589 -> 1282
+  // (input 489); at 2 eps +3 %, 738 -> 458; but at 2 eps lhchips' cycle
+  // estimate 89.2 -> 91.6 s and flower's C2 breaks 13 -> 124, its max
+  // curvature 3.2 -> 12.4 1/mm, where the fits beside its floors' lines turn
+  // harder than one cubic across them.
+  double long_line_moves = 0.0;
+  // The shortest such line (mm): 5, the paper's long-line length (isLongDis).
+  // With no minimum, at 2 eps lhchips' 336 lines of 0.2-2 mm took its C2
+  // breaks 269 -> 362 and its cycle estimate 89.2 -> 93.8 s.
+  double long_line_min_mm = 5.0;
   // A joint whose directions differ by at most this (rad) counts as tangent
   // already and is not re-fitted. 1e-3 rad: a kink of 0.06 deg.
   double polyline_joint_angle_rad = 1e-3;

@@ -43,6 +43,7 @@ void WriteStats(const RunFitStats& s, JsonWriter* w) {
   w->Field("span_hooks_straightened", s.span_hooks_straightened);
   w->Field("span_hooks_kept", s.span_hooks_kept);
   w->Field("span_hooks_to_g1", s.span_hooks_to_g1);
+  w->Field("span_long_lines", s.span_long_lines);
   w->Field("span_joint_refits", s.span_joint_refits);
   w->Field("span_joint_fallbacks", s.span_joint_fallbacks);
   w->Field("span_joint_kinks_kept", s.span_joint_kinks_kept);

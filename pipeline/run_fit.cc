@@ -40,6 +40,7 @@ void AccumulateStats(const RunFitStats& s, RunFitStats* total) {
   total->span_hooks_straightened += s.span_hooks_straightened;
   total->span_hooks_kept += s.span_hooks_kept;
   total->span_hooks_to_g1 += s.span_hooks_to_g1;
+  total->span_long_lines += s.span_long_lines;
   total->span_joint_refits += s.span_joint_refits;
   total->span_joint_fallbacks += s.span_joint_fallbacks;
   total->span_joint_kinks_kept += s.span_joint_kinks_kept;

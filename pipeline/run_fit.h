@@ -57,6 +57,8 @@ struct RunFitStats {
   std::size_t span_hooks_kept = 0;
   // hooked span fits kept as G1 instead: no fewer control points than moves
   std::size_t span_hooks_to_g1 = 0;
+  // long moves inside spans kept as their lines (span.long_line_moves)
+  std::size_t span_long_lines = 0;
   // Span method, span.tangent_to_polyline: cubics re-fitted to meet a G1
   // neighbour tangent; cubics whose re-fit failed, kept as G1 too
   // (span.kinked_joint_to_g1) or kept kinked.

@@ -519,6 +519,50 @@ bool CornerMayTakeLeg(const RunPlan& plan, std::size_t at, bool starts_there, do
   return single_move_mm >= min_neighbour_move_ratio * leg_mm;
 }
 
+// Turning angle of the polyline at vertex i (rad).
+double TurnAt(const std::vector<Eigen::Vector3d>& p, std::size_t i) {
+  return AngleBetween(p[i] - p[i - 1], p[i + 1] - p[i]);
+}
+
+// Slack of the tangent-line test (rad): a long move between collinear moves
+// is a line too.
+constexpr double kTangentLineSlackRad = 1e-3;
+// The most a tangent line's end may turn (rad, 5.7 deg): half the angle of
+// an arc chord running into it. More is a bend (a pocket wall into its
+// floor) that the fit either side cannot leave along the line: at 2 eps
+// without this cap flower's pocket walls met their floor lines at 55 deg
+// kinks (C2 breaks 13 -> 187 against the rule off; 124 with the cap).
+constexpr double kTangentLineMaxTurnRad = 0.1;
+
+// The moves k (points k -> k + 1) of span [a, b] that are lines the path
+// runs into tangent: at least `ratio` times the span's median move and
+// `min_mm` long, and at each end inside the span turning no more than the
+// vertex next to it does (as where CAM runs an arc into a line: the line's
+// end turns half an arc chord's angle). A long chord of a curve turns more at its ends than its
+// short neighbours do, by its own length times the curvature, and stays
+// inside the cubic. Ascending; none when ratio is 0 or the span is one move.
+std::vector<std::size_t> LongMovesInSpan(const std::vector<Eigen::Vector3d>& p, std::size_t a,
+                                         std::size_t b, double ratio, double min_mm) {
+  std::vector<std::size_t> moves;
+  if (!(ratio > 0.0) || b - a < 2) return moves;
+  const double median =
+      MedianSegmentLength(std::vector<Eigen::Vector3d>(p.begin() + a, p.begin() + b + 1));
+  // Whether vertex v (an end of the move) turns no more than its neighbour
+  // w away from the move; the span's ends are corners and say nothing.
+  const auto tangent_at = [&](std::size_t v, std::size_t w) {
+    if (v <= a || v >= b) return true;
+    const double beside = w > a && w < b ? TurnAt(p, w) : 0.0;
+    const double turn = TurnAt(p, v);
+    return turn <= kTangentLineMaxTurnRad && turn <= beside + kTangentLineSlackRad;
+  };
+  for (std::size_t k = a; k < b; ++k) {
+    const double length = (p[k + 1] - p[k]).norm();
+    if (!(length >= ratio * median && length >= min_mm)) continue;
+    if (tangent_at(k, k - 1) && tangent_at(k + 1, k + 2)) moves.push_back(k);
+  }
+  return moves;
+}
+
 }  // namespace
 
 // One-sided tangents at the span's ends (from its own points only): a free
@@ -574,7 +618,20 @@ SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
   std::optional<Eigen::Vector3d> start, end;
   SpanEndTangents(plan, span, options, &start, &end);
   const std::size_t a = span.first_point, b = span.last_point;
-  f.FitRange(a, b, start, end, 0);
+  const std::vector<Eigen::Vector3d>& p = plan.pre.reduced_points;
+  std::size_t from = a;
+  std::optional<Eigen::Vector3d> from_tangent = start;
+  for (std::size_t k :
+       LongMovesInSpan(p, a, b, options.span.long_line_moves, options.span.long_line_min_mm)) {
+    const Eigen::Vector3d along = (p[k + 1] - p[k]).normalized();
+    if (k > from) f.FitRange(from, k, from_tangent, along, 0);
+    ++out.stats.span_long_lines;
+    f.Push(f.Piece(FittedPiece::Kind::kPolyline, f.PolylinePiece(k, k + 1), k, k + 1), k, k + 1,
+           std::nullopt, std::nullopt);
+    from = k + 1;
+    from_tangent = along;
+  }
+  if (b > from) f.FitRange(from, b, from_tangent, end, 0);
   if (options.span.tangent_to_polyline) f.MeetPolylinesTangent();
   return out;
 }
