@@ -519,11 +519,6 @@ bool CornerMayTakeLeg(const RunPlan& plan, std::size_t at, bool starts_there, do
   return single_move_mm >= min_neighbour_move_ratio * leg_mm;
 }
 
-// Turning angle of the polyline at vertex i (rad).
-double TurnAt(const std::vector<Eigen::Vector3d>& p, std::size_t i) {
-  return AngleBetween(p[i] - p[i - 1], p[i + 1] - p[i]);
-}
-
 // Slack of the tangent-line test (rad): a long move between collinear moves
 // is a line too.
 constexpr double kTangentLineSlackRad = 1e-3;
@@ -538,10 +533,13 @@ constexpr double kTangentLineMaxTurnRad = 0.1;
 // runs into tangent: at least `ratio` times the span's median move and
 // `min_mm` long, and at each end inside the span turning no more than the
 // vertex next to it does (as where CAM runs an arc into a line: the line's
-// end turns half an arc chord's angle). A long chord of a curve turns more at its ends than its
-// short neighbours do, by its own length times the curvature, and stays
-// inside the cubic. Ascending; none when ratio is 0 or the span is one move.
-std::vector<std::size_t> LongMovesInSpan(const std::vector<Eigen::Vector3d>& p, std::size_t a,
+// end turns half an arc chord's angle). A long chord of a curve turns more
+// at its ends than its short neighbours do, by its own length times the
+// curvature, and stays inside the cubic. `turn_rad`: the turning angle at
+// each point (the preprocessing's, HbpResult::turn_angle_rad). Ascending;
+// none when ratio is 0 or the span is one move.
+std::vector<std::size_t> LongMovesInSpan(const std::vector<Eigen::Vector3d>& p,
+                                         const std::vector<double>& turn_rad, std::size_t a,
                                          std::size_t b, double ratio, double min_mm) {
   std::vector<std::size_t> moves;
   if (!(ratio > 0.0) || b - a < 2) return moves;
@@ -551,8 +549,8 @@ std::vector<std::size_t> LongMovesInSpan(const std::vector<Eigen::Vector3d>& p, 
   // w away from the move; the span's ends are corners and say nothing.
   const auto tangent_at = [&](std::size_t v, std::size_t w) {
     if (v <= a || v >= b) return true;
-    const double beside = w > a && w < b ? TurnAt(p, w) : 0.0;
-    const double turn = TurnAt(p, v);
+    const double beside = w > a && w < b ? turn_rad[w] : 0.0;
+    const double turn = turn_rad[v];
     return turn <= kTangentLineMaxTurnRad && turn <= beside + kTangentLineSlackRad;
   };
   for (std::size_t k = a; k < b; ++k) {
@@ -622,7 +620,8 @@ SpanFitResult FitWholeSpan(const RunPlan& plan, const RunPlan::Span& span,
   std::size_t from = a;
   std::optional<Eigen::Vector3d> from_tangent = start;
   for (std::size_t k :
-       LongMovesInSpan(p, a, b, options.span.long_line_moves, options.span.long_line_min_mm)) {
+       LongMovesInSpan(p, plan.pre.hbp.turn_angle_rad, a, b, options.span.long_line_moves,
+                       options.span.long_line_min_mm)) {
     const Eigen::Vector3d along = (p[k + 1] - p[k]).normalized();
     if (k > from) f.FitRange(from, k, from_tangent, along, 0);
     ++out.stats.span_long_lines;

@@ -9,13 +9,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/curve_polyline_bound.h"
-#include "geometry/point_curve_distance.h"
 #include "pipeline/fitter_factory.h"
 #include "pipeline/run_fit.h"
+#include "tests/pipeline/span_test_checks.h"
 
 namespace tpfit {
 namespace {
+
+using span_test::ExpectPiecesInsideBothWays;
+using span_test::NumericEndDirection;
 
 constexpr double kRadius = 10.0;
 constexpr double kLineMm = 30.0;
@@ -81,12 +83,6 @@ double MaxCurvatureAlongLine(const RunFitResult& fit, const Eigen::Vector3d& a,
   return k_max;
 }
 
-Eigen::Vector3d NumericDirection(const BSplineCurve& c, bool at_end) {
-  const double u0 = c.StartParameter(), u1 = c.EndParameter(), du = 1e-7 * (u1 - u0);
-  return at_end ? (c.Evaluate(u1) - c.Evaluate(u1 - du)).normalized()
-                : (c.Evaluate(u0 + du) - c.Evaluate(u0)).normalized();
-}
-
 TEST(SpanLongLines, ALongMoveStaysItsLineAndTheArcsMeetItTangent) {
   Eigen::Vector3d a, b;
   const G1Run run = ArcLineArc(&a, &b);
@@ -111,30 +107,17 @@ TEST(SpanLongLines, ALongMoveStaysItsLineAndTheArcsMeetItTangent) {
   const BSplineCurve& after = fit.pieces[line + 1].curve;
   EXPECT_EQ(before.degree, 3);
   EXPECT_EQ(after.degree, 3);
-  EXPECT_LT(std::acos(std::min(1.0, NumericDirection(before, true).dot(along))), 1e-6);
-  EXPECT_LT(std::acos(std::min(1.0, NumericDirection(after, false).dot(along))), 1e-6);
+  EXPECT_LT(std::acos(std::min(1.0, NumericEndDirection(before, true).dot(along))), 1e-6);
+  EXPECT_LT(std::acos(std::min(1.0, NumericEndDirection(after, false).dot(along))), 1e-6);
   EXPECT_EQ(MaxCurvatureAlongLine(fit, a, b), 0.0);
 
   // Both band directions, by independent code: every input point to the
   // output, and dense output samples to the input polyline.
-  const PolylineDistanceField field(run.points_mm);
-  for (const FittedPiece& p : fit.pieces) {
-    const BSplineCurve& c = p.curve;
-    for (int i = 0; i <= 2000; ++i) {
-      const double u = c.StartParameter() + (c.EndParameter() - c.StartParameter()) * i / 2000.0;
-      ASSERT_LE(field.Distance(c.Evaluate(u)), kTolerance * (1 + 1e-9));
-    }
-  }
-  for (const Eigen::Vector3d& x : run.points_mm) {
-    double d = 1e9;
-    for (const FittedPiece& p : fit.pieces)
-      d = std::min(d, ProjectPointOnCurve(p.curve, x).distance_mm);
-    EXPECT_LE(d, kTolerance * (1 + 1e-9));
-  }
+  ExpectPiecesInsideBothWays(run, fit, kTolerance, 2000);
 }
 
-// Without the rule (the default) the same S is fitted with a cubic along the line, which
-// curves there: what the test above would catch.
+// Without the rule (the default) the same S is fitted with a cubic along the
+// line, which curves there: what the test above would catch.
 TEST(SpanLongLines, WithoutTheRuleACubicAlongTheLineCurves) {
   Eigen::Vector3d a, b;
   const G1Run run = ArcLineArc(&a, &b);

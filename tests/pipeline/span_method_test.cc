@@ -17,9 +17,13 @@
 #include "pipeline/fit_toolpath.h"
 #include "pipeline/fitter_factory.h"
 #include "pipeline/span_fit.h"
+#include "tests/pipeline/span_test_checks.h"
 
 namespace tpfit {
 namespace {
+
+using span_test::ExpectPiecesInsideBothWays;
+using span_test::NumericEndDirection;
 
 double PointLineDistanceForTest(const Eigen::Vector3d& m, const Eigen::Vector3d& a,
                                 const Eigen::Vector3d& b) {
@@ -461,25 +465,6 @@ G1Run StellabeeRunThrough(const Eigen::Vector3d& mark) {
   return CorpusRunThrough("linuxcnc_stellabee_raster_finish_inch.ngc", mark, 60);
 }
 
-// Both band directions of a run's fitted pieces, by independent code: every
-// point within `tolerance` of some piece (exact feet), and `samples` + 1
-// points of each piece within `tolerance` of the run's polyline.
-void ExpectPiecesInsideBothWays(const G1Run& run, const RunFitResult& fit, double tolerance,
-                                int samples) {
-  std::vector<double> nearest(run.points_mm.size(), 1e9);
-  const PolylineDistanceField field(run.points_mm);
-  for (const FittedPiece& p : fit.pieces) {
-    const std::vector<double> d = DistancesToCurve(p.curve, run.points_mm);
-    for (std::size_t i = 0; i < d.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
-    for (int i = 0; i <= samples; ++i) {
-      const double u = p.curve.StartParameter() +
-                       (p.curve.EndParameter() - p.curve.StartParameter()) * i / samples;
-      ASSERT_LE(field.Distance(p.curve.Evaluate(u)), tolerance) << "u " << u;
-    }
-  }
-  for (std::size_t i = 0; i < nearest.size(); ++i) EXPECT_LE(nearest[i], tolerance) << i;
-}
-
 // Stellabee's raster over a quantised height field (real CAM data) near
 // 2 eps: in the whole file at 0.1019 mm a span fit went forward, back by
 // 0.38 mm and forward again inside the band where the input runs straight
@@ -570,14 +555,6 @@ TEST(SpanMethod, HalvesTooSharpInsideTheBandAreHalvedDeeperAndMissesAreNot) {
   EXPECT_EQ(tight_deeper.stats.soft_breaks, tight_plain.stats.soft_breaks);
   EXPECT_EQ(tight_deeper.pieces.size(), tight_plain.pieces.size());
   EXPECT_EQ(g1_moves(tight_deeper), g1_moves(tight_plain));
-}
-
-// The unit direction of a curve at its start (or end), by a chord of 1e-7
-// of its parameter range: independent of its control points.
-Eigen::Vector3d NumericEndDirection(const BSplineCurve& c, bool at_end) {
-  const double u0 = c.StartParameter(), u1 = c.EndParameter(), du = 1e-7 * (u1 - u0);
-  return at_end ? (c.Evaluate(u1) - c.Evaluate(u1 - du)).normalized()
-                : (c.Evaluate(u0 + du) - c.Evaluate(u0)).normalized();
 }
 
 // Insole's run 3 below the file's CAM tolerance: some halves of a span fit
